@@ -1,0 +1,137 @@
+#pragma once
+
+// Fixed-size Eigen vocabulary shared by every libbirp header, and the Cholesky factorisation that
+// every solve goes through. It is our own rather than Eigen::LLT: fixed-size loops that never
+// touch Eigen's blocked solvers (which link malloc into microcontroller images) and that compile
+// in a fraction of the time.
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include <birp/status.hpp>
+
+namespace birp {
+
+template <typename S, int Rows, int Cols>
+using Mat = Eigen::Matrix<S, Rows, Cols>;
+template <typename S, int N>
+using Vec = Eigen::Matrix<S, N, 1>;
+
+// Eigen counts in int, std::array in std::size_t: the capacity of an array sized by a dimension.
+template <int N>
+inline constexpr std::size_t kSlots = static_cast<std::size_t>(N);
+
+// Replaces m by its symmetric part; Riccati and covariance updates drift asymmetric by round-off.
+template <typename S, int N>
+void symmetrize(Mat<S, N, N>& m) {
+  const Mat<S, N, N> transposed = m.transpose();
+  m = S(0.5) * (m + transposed);
+}
+
+template <typename S, int N>
+[[nodiscard]] bool is_symmetric(const Mat<S, N, N>& m) {
+  const S scale = m.cwiseAbs().maxCoeff();
+  return (m - m.transpose()).cwiseAbs().maxCoeff() <=
+         S(64) * Eigen::NumTraits<S>::epsilon() * (scale > S(1) ? scale : S(1));
+}
+
+// M = L L^T for a symmetric positive definite M (its lower triangle is read).
+template <typename S, int N>
+class Cholesky {
+ public:
+  // Fails on non-finite input, and when a pivot loses all its significant digits to
+  // cancellation (the matrix is singular to working precision, or indefinite).
+  [[nodiscard]] Status compute(const Mat<S, N, N>& m) {
+    valid_ = false;
+    if (!m.allFinite()) return Status::NonFinite;
+    for (int j = 0; j < N; ++j) {
+      S pivot = m(j, j);
+      for (int k = 0; k < j; ++k)
+        pivot -= lower_(j, k) * lower_(j, k);
+      if (!(pivot > Eigen::NumTraits<S>::epsilon() * m(j, j)) || !(pivot > S(0))) {
+        return Status::NotPositiveDefinite;
+      }
+      lower_(j, j) = std::sqrt(pivot);
+      for (int i = j + 1; i < N; ++i) {
+        S v = m(i, j);
+        for (int k = 0; k < j; ++k)
+          v -= lower_(i, k) * lower_(j, k);
+        lower_(i, j) = v / lower_(j, j);
+      }
+      for (int i = 0; i < j; ++i)
+        lower_(i, j) = S(0);
+    }
+    valid_ = true;
+    return Status::Ok;
+  }
+
+  // L^-1 b: whitens b (its squared norm is b^T M^-1 b).
+  [[nodiscard]] Vec<S, N> solve_lower(const Vec<S, N>& b) const {
+    Vec<S, N> y = b;
+    for (int i = 0; i < N; ++i) {
+      for (int k = 0; k < i; ++k)
+        y[i] -= lower_(i, k) * y[k];
+      y[i] /= lower_(i, i);
+    }
+    return y;
+  }
+
+  // M^-1 b by forward then backward substitution.
+  [[nodiscard]] Vec<S, N> solve(const Vec<S, N>& b) const {
+    Vec<S, N> x = solve_lower(b);
+    for (int i = N - 1; i >= 0; --i) {
+      for (int k = i + 1; k < N; ++k)
+        x[i] -= lower_(k, i) * x[k];
+      x[i] /= lower_(i, i);
+    }
+    return x;
+  }
+
+  // X = M^-1 B, column by column.
+  template <int C>
+  [[nodiscard]] Mat<S, N, C> solve(const Mat<S, N, C>& rhs) const requires(C != 1) {
+    Mat<S, N, C> out;
+    for (int c = 0; c < C; ++c)
+      out.col(c) = solve(Vec<S, N>(rhs.col(c)));
+    return out;
+  }
+
+  // M^-1, for the few places that store a covariance or a precision (model load, task start),
+  // never inside a per-step loop.
+  [[nodiscard]] Mat<S, N, N> inverse() const {
+    Mat<S, N, N> out = solve<N>(Mat<S, N, N>::Identity());
+    symmetrize(out);
+    return out;
+  }
+
+  [[nodiscard]] S log_determinant() const {
+    S sum = S(0);
+    for (int i = 0; i < N; ++i)
+      sum += std::log(lower_(i, i));
+    return S(2) * sum;
+  }
+
+  [[nodiscard]] bool valid() const { return valid_; }
+  [[nodiscard]] const Mat<S, N, N>& lower() const { return lower_; }
+
+ private:
+  Mat<S, N, N> lower_ = Mat<S, N, N>::Zero();
+  bool valid_ = false;
+};
+
+// Symmetric positive semidefinite to round-off (a precision may be singular, e.g. a velocity
+// that is not tracked): M + tol I has a Cholesky factor.
+template <typename S, int N>
+[[nodiscard]] Status check_psd(const Mat<S, N, N>& m) {
+  if (!m.allFinite()) return Status::NonFinite;
+  if (!is_symmetric<S, N>(m)) return Status::NotPositiveDefinite;
+  const S scale = m.cwiseAbs().maxCoeff();
+  const S tolerance = S(64) * Eigen::NumTraits<S>::epsilon() * (scale > S(1) ? scale : S(1));
+  Cholesky<S, N> factor;
+  return is_ok(factor.compute(m + tolerance * Mat<S, N, N>::Identity()))
+             ? Status::Ok
+             : Status::NotPositiveDefinite;
+}
+
+}  // namespace birp

@@ -1,0 +1,155 @@
+#pragma once
+
+#include <array>
+#include <span>
+
+#include <birp/linear_system.hpp>
+
+namespace birp {
+
+// Finite-horizon, time-varying linear quadratic tracking by the backward Riccati recursion.
+//
+// Problem over T states x_0..x_{T-1} (x_0 given) and T-1 controls:
+//   minimise  sum_t (x_t - r_t)^T Q_t (x_t - r_t)  +  sum_t u_t^T R u_t,   x_{t+1} = A x_t + B u_t.
+// Targets enter in information form, q_t = Q_t r_t, so that stacked costs (the coordinated
+// controller's sum of quadratics) need no inverse. The value function is
+// V_t(x) = x^T P_t x - 2 x^T p_t + const, and the optimal control u_t = k_t - K_t x_t.
+//
+// The work is split in two, as TinyMPC does: factorize() is the quadratic part (P_t, K_t: depends
+// on A, B, Q_t, R only) and is cached while the precisions do not change; update_targets() is the
+// linear part (p_t, k_t: matrix-vector products only), re-run for every new target sequence.
+
+template <typename S, int Nx, int Nu>
+struct TrackerStep {
+  Mat<S, Nu, Nx> feedback = Mat<S, Nu, Nx>::Zero();     // K_t
+  Mat<S, Nu, Nx> target_gain = Mat<S, Nu, Nx>::Zero();  // (R + B^T P_{t+1} B)^-1 B^T
+  Mat<S, Nx, Nx> closed_loop = Mat<S, Nx, Nx>::Zero();  // A - B K_t
+  Vec<S, Nu> feedforward = Vec<S, Nu>::Zero();          // k_t
+};
+
+// Quadratic part. Q holds T = steps.size() + 1 precisions.
+template <typename S, int Nx, int Nu>
+[[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
+                                        const Mat<S, Nu, Nu>& R, std::span<const Mat<S, Nx, Nx>> Q,
+                                        std::span<TrackerStep<S, Nx, Nu>> steps) {
+  if (steps.empty() || Q.size() != steps.size() + 1) return Status::InvalidArgument;
+  if (!system.A.allFinite() || !system.B.allFinite()) return Status::NonFinite;
+  Cholesky<S, Nu> r_factor;
+  if (const Status s = r_factor.compute(R); !is_ok(s)) return s;
+  for (const auto& q : Q) {
+    if (const Status s = check_psd<S, Nx>(q); !is_ok(s)) return s;
+  }
+  const auto& A = system.A;
+  const auto& B = system.B;
+  Mat<S, Nx, Nx> P = Q.back();
+  Cholesky<S, Nu> h_factor;
+  for (std::size_t i = steps.size(); i-- > 0;) {
+    TrackerStep<S, Nx, Nu>& step = steps[i];
+    const Mat<S, Nu, Nx> bt_p = B.transpose() * P;
+    const Mat<S, Nu, Nu> H = R + bt_p * B;
+    if (const Status s = h_factor.compute(H); !is_ok(s)) return s;
+    step.feedback = h_factor.solve(Mat<S, Nu, Nx>(bt_p * A));
+    step.target_gain = h_factor.solve(Mat<S, Nu, Nx>(B.transpose()));
+    step.closed_loop = A - B * step.feedback;
+    // Joseph form: a sum of PSD terms, so P stays PSD under round-off.
+    P = Q[i] + step.feedback.transpose() * R * step.feedback +
+        step.closed_loop.transpose() * P * step.closed_loop;
+    symmetrize(P);
+    if (!P.allFinite()) return Status::NonFinite;
+  }
+  return Status::Ok;
+}
+
+// Linear part. q holds T = steps.size() + 1 information targets q_t = Q_t r_t.
+template <typename S, int Nx, int Nu>
+[[nodiscard]] Status update_targets(std::span<const Vec<S, Nx>> q,
+                                    std::span<TrackerStep<S, Nx, Nu>> steps) {
+  if (steps.empty() || q.size() != steps.size() + 1) return Status::InvalidArgument;
+  for (const auto& v : q) {
+    if (!v.allFinite()) return Status::NonFinite;
+  }
+  Vec<S, Nx> p = q.back();
+  for (std::size_t i = steps.size(); i-- > 0;) {
+    steps[i].feedforward.noalias() = steps[i].target_gain * p;
+    const Vec<S, Nx> next = q[i] + steps[i].closed_loop.transpose() * p;
+    p = next;
+  }
+  return Status::Ok;
+}
+
+// u_t = k_t - K_t x_t.
+template <typename S, int Nx, int Nu>
+[[nodiscard]] Vec<S, Nu> optimal_control(const TrackerStep<S, Nx, Nu>& step, const Vec<S, Nx>& x) {
+  return step.feedforward - step.feedback * x;
+}
+
+// The optimal state sequence from x_0: states has T = steps.size() + 1 entries; controls is
+// either empty or has steps.size() entries.
+template <typename S, int Nx, int Nu>
+[[nodiscard]] Status roll_out(const LinearSystem<S, Nx, Nu>& system, const Vec<S, Nx>& x0,
+                              std::span<const TrackerStep<S, Nx, Nu>> steps,
+                              std::span<Vec<S, Nx>> states, std::span<Vec<S, Nu>> controls) {
+  if (states.size() != steps.size() + 1) return Status::InvalidArgument;
+  if (!controls.empty() && controls.size() != steps.size()) return Status::InvalidArgument;
+  if (!x0.allFinite()) return Status::NonFinite;
+  states[0] = x0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Vec<S, Nu> u = optimal_control(steps[i], states[i]);
+    if (!controls.empty()) controls[i] = u;
+    states[i + 1] = system.A * states[i] + system.B * u;
+  }
+  return states.back().allFinite() ? Status::Ok : Status::NonFinite;
+}
+
+// The same tracker with its workspace inside, for a horizon of at most N states (the runtime's
+// fixed capacity). horizon() states are in use after a successful factorize().
+template <typename S, int Nx, int Nu, int N>
+class FixedHorizonTracker {
+  static_assert(N >= 2, "a tracking horizon has at least two states");
+
+ public:
+  using Step = TrackerStep<S, Nx, Nu>;
+
+  [[nodiscard]] Status factorize(const LinearSystem<S, Nx, Nu>& system, const Mat<S, Nu, Nu>& R,
+                                 std::span<const Mat<S, Nx, Nx>> Q) {
+    factorized_ = false;
+    if (Q.size() > static_cast<std::size_t>(N)) return Status::CapacityExceeded;
+    if (Q.size() < 2) return Status::InvalidArgument;
+    system_ = system;
+    horizon_ = Q.size();
+    if (const Status s = factorize_tracking<S, Nx, Nu>(system, R, Q, active()); !is_ok(s)) {
+      return s;
+    }
+    factorized_ = true;
+    return Status::Ok;
+  }
+
+  [[nodiscard]] Status update_targets(std::span<const Vec<S, Nx>> q) {
+    if (!factorized_) return Status::InvalidArgument;
+    return birp::update_targets<S, Nx, Nu>(q, active());
+  }
+
+  [[nodiscard]] Vec<S, Nu> first_control(const Vec<S, Nx>& x0) const {
+    return optimal_control(steps_[0], x0);
+  }
+
+  [[nodiscard]] Status roll_out(const Vec<S, Nx>& x0, std::span<Vec<S, Nx>> states,
+                                std::span<Vec<S, Nu>> controls = {}) const {
+    if (!factorized_) return Status::InvalidArgument;
+    return birp::roll_out<S, Nx, Nu>(system_, x0, {steps_.data(), horizon_ - 1}, states, controls);
+  }
+
+  [[nodiscard]] bool factorized() const { return factorized_; }
+  [[nodiscard]] std::size_t horizon() const { return horizon_; }
+  [[nodiscard]] const Step& step(std::size_t i) const { return steps_[i]; }
+
+ private:
+  [[nodiscard]] std::span<Step> active() { return {steps_.data(), horizon_ - 1}; }
+
+  std::array<Step, kSlots<N - 1>> steps_{};
+  LinearSystem<S, Nx, Nu> system_{};
+  std::size_t horizon_ = 0;
+  bool factorized_ = false;
+};
+
+}  // namespace birp
