@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+include(GoogleTest)
+
+# Shared by the suites: the heap-allocation counter and seeded problem generators.
+add_library(birp_test_support STATIC support/allocation_counter.cpp)
+target_include_directories(birp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(birp_test_support PRIVATE birp_warnings)
+
+add_subdirectory(unit)
+
+if(BIRP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# House rules as tests: formatting and the architecture's arrows.
+add_test(NAME lint.format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+add_test(NAME lint.architecture COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-architecture)
+set_tests_properties(lint.format lint.architecture PROPERTIES LABELS lint)

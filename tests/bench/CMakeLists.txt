@@ -1,0 +1,11 @@
+# Google Benchmark programs: built with the project, run by hand or by scripts/bench, never as
+# tests (speed is measured here, not asserted).
+find_package(benchmark REQUIRED)
+
+function(birp_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE birp::birp birp_test_support benchmark::benchmark_main
+                                        birp_warnings)
+endfunction()
+
+birp_benchmark(libbirp_bench product_of_experts_bench.cpp linear_quadratic_tracker_bench.cpp)
