@@ -1,15 +1,17 @@
 #pragma once
 
-#include <Eigen/Eigenvalues>
-
 #include <birp/linear_algebra.hpp>
 
 namespace birp {
 
-// Q = Sigma^-1 with its eigenvalues clamped to [min_precision, max_precision]: the tracking
-// precision of a reference. The floor keeps every direction tracked a little where the
-// demonstrations disagree (Sigma large); the ceiling keeps Riccati well conditioned where they
-// agree to the regulariser.
+// The tracking precision of a reference with covariance Sigma, bounded on both sides:
+//   Q = (Sigma + I / max_precision)^-1 + min_precision I,
+// whose eigenvalues 1 / (sigma_i + 1 / max_precision) + min_precision lie in
+// (min_precision, max_precision + min_precision). The floor keeps every direction tracked a
+// little where demonstrations disagree; the ceiling keeps Riccati well conditioned where they
+// agree to the regulariser. Smooth in Sigma (a reference changing with the phase gives a Q that
+// changes smoothly) and two Cholesky factorisations, no eigen-decomposition: it runs once per
+// horizon step on the robot.
 template <typename S, int N>
 [[nodiscard]] Status bounded_precision(const Mat<S, N, N>& covariance, S min_precision,
                                        S max_precision, Mat<S, N, N>& out) {
@@ -18,13 +20,10 @@ template <typename S, int N>
   }
   if (!(min_precision > S(0)) || !(max_precision >= min_precision)) return Status::InvalidArgument;
   if (!is_symmetric<S, N>(covariance)) return Status::NotPositiveDefinite;
-  const Eigen::SelfAdjointEigenSolver<Mat<S, N, N>> eigen(covariance);
-  if (eigen.info() != Eigen::Success) return Status::NotPositiveDefinite;
-  if (!(eigen.eigenvalues().minCoeff() > S(0))) return Status::NotPositiveDefinite;
-  const Vec<S, N> precisions =
-      eigen.eigenvalues().cwiseInverse().cwiseMax(min_precision).cwiseMin(max_precision);
-  out = eigen.eigenvectors() * precisions.asDiagonal() * eigen.eigenvectors().transpose();
-  symmetrize(out);
+  Cholesky<S, N> factor;
+  const Mat<S, N, N> padded = covariance + (S(1) / max_precision) * Mat<S, N, N>::Identity();
+  if (const Status s = factor.compute(padded); !is_ok(s)) return s;
+  out = factor.inverse() + min_precision * Mat<S, N, N>::Identity();
   return Status::Ok;
 }
 

@@ -108,23 +108,34 @@ TYPED_TEST(LogWeights, RejectNaNAndAllZero) {
   EXPECT_EQ((normalize_log_weights<S>(none, weights)), Status::InvalidArgument);
 }
 
-TEST(BoundedPrecision, ClampsEigenvaluesOfTheInverse) {
+// Eigenvalues 1 / (sigma + 1 / max) + min, with the eigenvectors of Sigma: both bounds hold
+// whatever Sigma's spread, including a singular Sigma (padded) and a huge one (floored).
+TEST(BoundedPrecision, BoundsTheEigenvaluesOfTheInverse) {
   testing::Rng rng(32);
   const Mat<double, 3, 3> basis = testing::random_orthonormal<3>(rng);
-  const Mat<double, 3, 3> covariance =
-      basis * Vec<double, 3>(1e-6, 0.5, 1e3).asDiagonal() * basis.transpose();
+  const Vec<double, 3> sigma(1e-9, 0.5, 1e6);
+  const Mat<double, 3, 3> covariance = basis * sigma.asDiagonal() * basis.transpose();
+  constexpr double lo = 1e-2;
+  constexpr double hi = 1e4;
   Mat<double, 3, 3> q;
-  ASSERT_EQ((bounded_precision<double, 3>(covariance, 1e-2, 1e4, q)), Status::Ok);
-  const Mat<double, 3, 3> expected =
-      basis * Vec<double, 3>(1e4, 2.0, 1e-2).asDiagonal() * basis.transpose();
-  EXPECT_LT((q - expected).norm(), 1e-9 * 1e4);
+  ASSERT_EQ((bounded_precision<double, 3>(covariance, lo, hi, q)), Status::Ok);
+  Vec<double, 3> expected;
+  for (int i = 0; i < 3; ++i)
+    expected[i] = 1 / (sigma[i] + 1 / hi) + lo;
+  const Mat<double, 3, 3> expected_q = basis * expected.asDiagonal() * basis.transpose();
+  EXPECT_LT((q - expected_q).norm(), 1e-9 * hi);
+  for (int i = 0; i < 3; ++i) {
+    const double rayleigh = basis.col(i).dot(q * basis.col(i));
+    EXPECT_GT(rayleigh, lo);
+    EXPECT_LT(rayleigh, hi + lo);
+  }
 }
 
 TEST(BoundedPrecision, RejectsBadInput) {
   Mat<double, 2, 2> q;
   EXPECT_EQ((bounded_precision<double, 2>(Mat<double, 2, 2>::Identity(), 0.0, 1.0, q)),
             Status::InvalidArgument);
-  EXPECT_EQ((bounded_precision<double, 2>(-Mat<double, 2, 2>::Identity(), 0.1, 1.0, q)),
+  EXPECT_EQ((bounded_precision<double, 2>(-10 * Mat<double, 2, 2>::Identity(), 0.1, 1.0, q)),
             Status::NotPositiveDefinite);
   Mat<double, 2, 2> nan = Mat<double, 2, 2>::Identity();
   nan(0, 0) = std::numeric_limits<double>::quiet_NaN();
