@@ -55,14 +55,21 @@ template <typename S, int D>
   return local;
 }
 
+// A~ v: a state-space direction (a displacement and a velocity) turned into world axes.
+template <typename S, int D>
+[[nodiscard]] Vec<S, 2 * D> rotate_to_world(const TaskFrame<S, D>& frame,
+                                            const Vec<S, 2 * D>& local) {
+  Vec<S, 2 * D> world;
+  world.template head<D>() = frame.rotation * local.template head<D>();
+  world.template tail<D>() = frame.rotation * local.template tail<D>();
+  return world;
+}
+
 // mu' = A~ mu + b~.
 template <typename S, int D>
 [[nodiscard]] Vec<S, 2 * D> mean_to_world(const TaskFrame<S, D>& frame,
                                           const Vec<S, 2 * D>& local) {
-  Vec<S, 2 * D> world;
-  world.template head<D>() = frame.rotation * local.template head<D>();
-  world.template tail<D>() = frame.rotation * local.template tail<D>();
-  return world + frame.origin;
+  return rotate_to_world(frame, local) + frame.origin;
 }
 
 // M' = A~ M A~^T, which maps both covariances and (A~ orthonormal) precisions to the world.

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <birp/linear_algebra.hpp>
+
+namespace birp {
+
+// One step of the coordinated controller's cost on the stacked state X = [xi_left; xi_right]
+// (method.md section 6, the paper's section II-C):
+//   |mu_l - xi_l|^2_Ql + |mu_r - xi_r|^2_Qr + sigma_ctrl |mu_c - E X|^2_Qc,  E = [I, -I],
+// written as the tracking cost of X in information form:
+//   Q_X = blockdiag(Q_l, Q_r) + sigma E^T Q_c E,   q_X = [q_l; q_r] + sigma E^T q_c,
+// with q_h = Q_h mu_h. No inverse is needed; Riccati on the stacked system does the rest.
+template <typename S, int N>
+[[nodiscard]] Status coordinated_tracking_target(
+    const Mat<S, N, N>& q_left, const Vec<S, N>& info_left, const Mat<S, N, N>& q_right,
+    const Vec<S, N>& info_right, const Mat<S, N, N>& q_relative, const Vec<S, N>& info_relative,
+    S sigma_ctrl, Mat<S, 2 * N, 2 * N>& stacked_precision, Vec<S, 2 * N>& stacked_information) {
+  if (!std::isfinite(sigma_ctrl)) return Status::NonFinite;
+  if (sigma_ctrl < S(0)) return Status::InvalidArgument;
+  const Mat<S, N, N> coupling = sigma_ctrl * q_relative;
+  stacked_precision.template topLeftCorner<N, N>() = q_left + coupling;
+  stacked_precision.template bottomRightCorner<N, N>() = q_right + coupling;
+  stacked_precision.template topRightCorner<N, N>() = -coupling;
+  stacked_precision.template bottomLeftCorner<N, N>() = -coupling;
+  stacked_information.template head<N>() = info_left + sigma_ctrl * info_relative;
+  stacked_information.template tail<N>() = info_right - sigma_ctrl * info_relative;
+  return stacked_precision.allFinite() && stacked_information.allFinite() ? Status::Ok
+                                                                          : Status::NonFinite;
+}
+
+}  // namespace birp

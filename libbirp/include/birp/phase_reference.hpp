@@ -1,0 +1,164 @@
+#pragma once
+
+#include <array>
+#include <numbers>
+#include <span>
+
+#include <birp/bounded_precision.hpp>
+#include <birp/log_weights.hpp>
+#include <birp/phase_model.hpp>
+#include <birp/product_of_experts.hpp>
+#include <birp/task_frame.hpp>
+
+namespace birp {
+
+// The responsibilities h_k(s) of a model's components at one phase (s clamped to [0, 1]).
+template <typename S, int K>
+struct PhaseWeights {
+  S phase = S(0);
+  std::array<S, kSlots<K>> h{};
+};
+
+// A phase model bound to a task: the reference (the moment-matched mean of the per-component
+// products of experts) and its tracking precision at any phase, for any position of the
+// relative frame, at the cost of a few matrix-vector products (method.md sections 5 and 7).
+//
+// bind() does all the work that depends only on the frames' rotations and on the fixed frames'
+// positions: per component the product's precision Lambda_k and, because every expert's mean is
+// affine in s and in the relative frame's origin b_c, the product's mean in the form
+//   mu_k(s, b_c) = m0_k + m1_k s + G_k b_c.
+// mean() then costs K small matrix-vector products. The tracking precision is
+// Q(s) = bounded((sum_k h_k(s) Sigma_k)^-1) with Sigma_k = Lambda_k^-1: it depends on the phase
+// only (docs/method-notes.md, "The tracking precision"), so a tracker's quadratic part stays
+// valid while frames only translate.
+template <typename S, int D, int K, int P>
+class PhaseReference {
+ public:
+  static constexpr int N = 2 * D;
+  using Model = PhaseModel<S, D, K, P>;
+
+  // frames: one per model frame (resolve_frames); the Relative slot's rotation is used, its
+  // origin is not. min/max_precision bound Q (bounded_precision).
+  [[nodiscard]] Status bind(const Model& model, std::span<const TaskFrame<S, D>> frames,
+                            S min_precision, S max_precision) {
+    bound_ = false;
+    if (model.components == 0 || model.components > kSlots<K> || model.frames == 0 ||
+        model.frames > kSlots<P> || frames.size() != model.frames) {
+      return Status::InvalidArgument;
+    }
+    if (!(min_precision > S(0)) || !(max_precision >= min_precision))
+      return Status::InvalidArgument;
+    relative_ = -1;
+    for (std::size_t j = 0; j < model.frames; ++j) {
+      if (const Status s = validate(frames[j]); !is_ok(s)) return s;
+      if (model.frame[j].kind == FrameKind::Relative) {
+        if (relative_ >= 0) return Status::InvalidArgument;  // one relative frame at most
+        relative_ = static_cast<int>(j);
+      }
+    }
+    std::array<Mat<S, N, N>, kSlots<P>> precisions;
+    std::array<S, kSlots<P>> weights{};
+    for (std::size_t k = 0; k < model.components; ++k) {
+      const PhaseComponent<S, D, P>& c = model.component[k];
+      if (!std::isfinite(c.prior) || c.prior < S(0) || !std::isfinite(c.phase_mean) ||
+          !(c.phase_variance > S(0)) || !std::isfinite(c.phase_variance)) {
+        return Status::InvalidArgument;
+      }
+      for (std::size_t j = 0; j < model.frames; ++j) {
+        Cholesky<S, N> factor;
+        if (const Status s = factor.compute(c.in_frame[j].covariance); !is_ok(s)) return s;
+        precisions[j] = rotate_to_world(frames[j], factor.inverse());
+        weights[j] = model.frame[j].weight;
+      }
+      ProductOfExperts<S, N, P> product;
+      if (const Status s = product.set_precisions({precisions.data(), model.frames},
+                                                  {weights.data(), model.frames});
+          !is_ok(s)) {
+        return s;
+      }
+      Vec<S, N> offset = Vec<S, N>::Zero();  // information at s = 0, b_c = 0
+      Vec<S, N> slope = Vec<S, N>::Zero();   // its derivative in s
+      for (std::size_t j = 0; j < model.frames; ++j) {
+        const Mat<S, N, N>& weighted = product.weighted_precision(j);
+        const AffineConditional<S, 1, N>& conditional = c.in_frame[j];
+        // The relative frame's origin enters per step through G, never from `frames`.
+        const bool moving = static_cast<int>(j) == relative_;
+        offset += weighted * (moving ? rotate_to_world(frames[j], conditional.offset)
+                                     : mean_to_world(frames[j], conditional.offset));
+        slope += weighted * rotate_to_world(frames[j], Vec<S, N>(conditional.slope.col(0)));
+      }
+      Bound& b = component_[k];
+      b.mean_offset = product.factor().solve(offset);
+      b.mean_slope = product.factor().solve(slope);
+      b.relative_gain = relative_ >= 0 ? product.factor().solve(product.weighted_precision(
+                                             static_cast<std::size_t>(relative_)))
+                                       : Mat<S, N, N>::Zero();
+      b.covariance = product.covariance();
+      b.phase_mean = c.phase_mean;
+      b.phase_variance = c.phase_variance;
+      b.log_normalizer =
+          std::log(c.prior) - S(0.5) * std::log(S(2) * std::numbers::pi_v<S> * c.phase_variance);
+    }
+    components_ = model.components;
+    min_precision_ = min_precision;
+    max_precision_ = max_precision;
+    bound_ = true;
+    return Status::Ok;
+  }
+
+  [[nodiscard]] Status weights_at(S phase, PhaseWeights<S, K>& out) const {
+    if (!bound_) return Status::InvalidArgument;
+    if (!std::isfinite(phase)) return Status::NonFinite;
+    out.phase = phase < S(0) ? S(0) : (phase > S(1) ? S(1) : phase);
+    std::array<S, kSlots<K>> log_weights{};
+    for (std::size_t k = 0; k < components_; ++k) {
+      const S d = out.phase - component_[k].phase_mean;
+      log_weights[k] = component_[k].log_normalizer - S(0.5) * d * d / component_[k].phase_variance;
+    }
+    return normalize_log_weights<S>({log_weights.data(), components_}, {out.h.data(), components_});
+  }
+
+  // The reference state at those weights with the relative frame at relative_origin (the other
+  // arm's [x; xdot]; ignored by a model without a relative frame).
+  [[nodiscard]] Vec<S, N> mean(const PhaseWeights<S, K>& w,
+                               const Vec<S, N>& relative_origin) const {
+    Vec<S, N> out = Vec<S, N>::Zero();
+    for (std::size_t k = 0; k < components_; ++k) {
+      const Bound& b = component_[k];
+      out += w.h[k] * (b.mean_offset + b.mean_slope * w.phase + b.relative_gain * relative_origin);
+    }
+    return out;
+  }
+
+  // Q at those weights.
+  [[nodiscard]] Status precision(const PhaseWeights<S, K>& w, Mat<S, N, N>& out) const {
+    Mat<S, N, N> covariance = Mat<S, N, N>::Zero();
+    for (std::size_t k = 0; k < components_; ++k)
+      covariance += w.h[k] * component_[k].covariance;
+    symmetrize(covariance);
+    return bounded_precision<S, N>(covariance, min_precision_, max_precision_, out);
+  }
+
+  [[nodiscard]] bool bound() const { return bound_; }
+  [[nodiscard]] bool uses_relative_frame() const { return relative_ >= 0; }
+
+ private:
+  struct Bound {
+    Vec<S, N> mean_offset = Vec<S, N>::Zero();           // m0
+    Vec<S, N> mean_slope = Vec<S, N>::Zero();            // m1
+    Mat<S, N, N> relative_gain = Mat<S, N, N>::Zero();   // G
+    Mat<S, N, N> covariance = Mat<S, N, N>::Identity();  // Sigma_k = Lambda_k^-1
+    S phase_mean = S(0);
+    S phase_variance = S(1);
+    S log_normalizer = S(0);  // log pi_k - log sqrt(2 pi var_k)
+  };
+
+  std::array<Bound, kSlots<K>> component_{};
+  std::size_t components_ = 0;
+  int relative_ = -1;
+  S min_precision_ = S(1);
+  S max_precision_ = S(1);
+  bool bound_ = false;
+};
+
+}  // namespace birp
