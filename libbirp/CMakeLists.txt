@@ -1,5 +1,6 @@
 # libbirp: the math, fixed-size and heap-free; it must build for a Cortex-M7 unchanged.
 add_library(birp STATIC
+  src/crc32.cpp
   src/status.cpp)
 add_library(birp::birp ALIAS birp)
 target_include_directories(birp PUBLIC

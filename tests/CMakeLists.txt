@@ -17,3 +17,10 @@ endif()
 add_test(NAME lint.format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
 add_test(NAME lint.architecture COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-architecture)
 set_tests_properties(lint.format lint.architecture PROPERTIES LABELS lint)
+
+# The golden model blobs are what tests/golden/make_model_blob.py writes: regenerate and compare.
+add_test(NAME golden.model_blobs_regenerate
+  COMMAND ${CMAKE_COMMAND} -DSCRIPT=${PROJECT_SOURCE_DIR}/tests/golden/make_model_blob.py
+          -DGOLDEN=${PROJECT_SOURCE_DIR}/tests/golden -DOUT=${CMAKE_CURRENT_BINARY_DIR}/golden
+          -P ${PROJECT_SOURCE_DIR}/tests/golden/compare_regenerated.cmake)
+set_tests_properties(golden.model_blobs_regenerate PROPERTIES LABELS unit)

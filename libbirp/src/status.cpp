@@ -16,6 +16,18 @@ const char* to_string(Status status) {
       return "fixed capacity exceeded";
     case Status::Unreachable:
       return "target unreachable";
+    case Status::BadMagic:
+      return "not a birp model blob (bad magic)";
+    case Status::UnsupportedVersion:
+      return "unsupported model format version";
+    case Status::WrongByteOrder:
+      return "model written with another byte order";
+    case Status::SizeMismatch:
+      return "model size does not match its contents (truncated?)";
+    case Status::BadChecksum:
+      return "model checksum mismatch (corrupt)";
+    case Status::DimensionMismatch:
+      return "model dimension does not match this build";
   }
   return "unknown status";
 }

@@ -18,4 +18,4 @@ require_packages() {
 }
 
 # What every build of the project needs on a Debian 12 host.
-BIRP_BUILD_PACKAGES=(cmake make g++ libeigen3-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev)
+BIRP_BUILD_PACKAGES=(cmake make g++ python3 libeigen3-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev)

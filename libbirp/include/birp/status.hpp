@@ -12,6 +12,13 @@ enum class Status : std::uint8_t {
   InvalidArgument,      // a size, time step, weight or index outside its documented range
   CapacityExceeded,     // more items than the fixed capacity of the instantiation
   Unreachable,          // inverse kinematics stopped short of the target (closest pose returned)
+  // Model blob validation (docs/model-blob.md):
+  BadMagic,            // not a birp model blob
+  UnsupportedVersion,  // a format major version this reader does not know
+  WrongByteOrder,      // written with another byte order
+  SizeMismatch,        // truncated, padded, or sizes inconsistent with the declared counts
+  BadChecksum,         // the CRC-32 does not match the content
+  DimensionMismatch,   // a model for another position dimension than this build's
 };
 
 [[nodiscard]] constexpr bool is_ok(Status status) {

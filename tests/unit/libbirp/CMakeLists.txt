@@ -3,7 +3,8 @@ add_executable(libbirp_tests ${LIBBIRP_TEST_SOURCES})
 target_link_libraries(libbirp_tests PRIVATE birp::birp birp_test_support GTest::gtest_main
                                             nlohmann_json::nlohmann_json birp_warnings)
 target_compile_definitions(libbirp_tests PRIVATE
-  BIRP_SHARED_DIR="${BIRP_SHARED_DIR}")
+  BIRP_SHARED_DIR="${BIRP_SHARED_DIR}"
+  BIRP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(libbirp_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 120)

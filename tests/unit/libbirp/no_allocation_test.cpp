@@ -1,18 +1,25 @@
 #include <array>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include <birp/affine_conditional.hpp>
 #include <birp/bounded_precision.hpp>
+#include <birp/coordinated_tracking.hpp>
 #include <birp/curi_arms.hpp>
 #include <birp/inverse_kinematics.hpp>
 #include <birp/linear_quadratic_tracker.hpp>
 #include <birp/log_weights.hpp>
+#include <birp/model_blob_reader.hpp>
 #include <birp/moment_matched_mixture.hpp>
+#include <birp/phase_reference.hpp>
 #include <birp/product_of_experts.hpp>
 #include <birp/task_frame.hpp>
+#include <birp/task_parameters.hpp>
 
 #include "../../support/allocation_counter.hpp"
 #include "../../support/random_problems.hpp"
@@ -177,6 +184,50 @@ TYPED_TEST(NoAllocation, KinematicsAndInverseKinematics) {
       solve_ik(chain, IkTarget<S>{Vec<S, 3>::Constant(S(5)), {}, false}, start, options, result),
       Status::Unreachable);
   EXPECT_EQ(scope.allocations(), 0U);
+}
+
+// Reading and validating a blob, binding its models to a task, and evaluating references: what
+// the runtime does at task start and in every cycle.
+TYPED_TEST(NoAllocation, BlobReadingBindingAndReferences) {
+  using S = TypeParam;
+  std::ifstream in(std::string(BIRP_GOLDEN_DIR) + "/model_v1_d3.birp", std::ios::binary);
+  const std::vector<char> chars((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+  std::vector<std::byte> blob(chars.size());
+  std::memcpy(blob.data(), chars.data(), chars.size());
+  std::vector<std::byte> corrupt = blob;
+  corrupt[200] ^= std::byte{0x40};
+  auto model = std::make_unique<BimanualModel<S, 3, 8, 4>>();
+  TaskParameters<S, 3> task;
+  task.start = {TaskFrame<S, 3>::at({S(0.4), S(0.3), S(1)}),
+                TaskFrame<S, 3>::at({S(0.4), S(-0.3), S(1)})};
+  task.end = {TaskFrame<S, 3>::at({S(0.6), S(0.1), S(1.1)}),
+              TaskFrame<S, 3>::at({S(0.6), S(-0.1), S(1.1)})};
+  task.objects[1] = TaskFrame<S, 3>::at({S(0.5), S(0), S(0.9)});
+  task.object_count = 2;
+  std::array<TaskFrame<S, 3>, 4> frames;
+  auto reference = std::make_unique<PhaseReference<S, 3, 8, 4>>();
+  PhaseWeights<S, 8> w;
+  Vec<S, 6> mean = Vec<S, 6>::Zero();
+  Mat<S, 6, 6> q;
+  Mat<S, 12, 12> qx;
+  Vec<S, 12> infox;
+
+  const AllocationScope scope;
+  EXPECT_EQ((read_model_blob<S, 3, 8, 4>(corrupt, *model).status), Status::BadChecksum);
+  EXPECT_EQ((read_model_blob<S, 3, 8, 4>(blob, *model).status), Status::Ok);
+  EXPECT_EQ(resolve_frames(task, Arm::Left, model->of(Arm::Left), frames), Status::Ok);
+  EXPECT_EQ(reference->bind(model->of(Arm::Left), {frames.data(), model->of(Arm::Left).frames},
+                            model->tracking.min_precision, model->tracking.max_precision),
+            Status::Ok);
+  EXPECT_EQ(reference->weights_at(S(0.3), w), Status::Ok);
+  mean = reference->mean(w, task.start[1].origin);
+  EXPECT_EQ(reference->precision(w, q), Status::Ok);
+  EXPECT_EQ(
+      (coordinated_tracking_target<S, 6>(q, q * mean, q, q * mean, q, q * mean, S(3), qx, infox)),
+      Status::Ok);
+  EXPECT_EQ(scope.allocations(), 0U);
+  EXPECT_TRUE(mean.allFinite());
 }
 
 }  // namespace

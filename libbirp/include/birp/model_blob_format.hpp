@@ -1,0 +1,61 @@
+#pragma once
+
+// The layout of a model blob (docs/model-blob.md), shared by the reader here and the writer in
+// offline/: every offset and size is defined once, in this file.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace birp::blob {
+
+inline constexpr std::array<char, 8> kMagic{'B', 'I', 'R', 'P', 'M', 'O', 'D', 'L'};
+inline constexpr std::uint16_t kVersionMajor = 1;
+inline constexpr std::uint16_t kVersionMinor = 0;
+inline constexpr std::uint32_t kByteOrderMark = 0x01020304U;
+inline constexpr std::uint32_t kSwappedByteOrderMark =
+    0x04030201U;                              // as a big-endian writer leaves it
+inline constexpr std::uint8_t kRealSize = 4;  // binary32
+inline constexpr std::size_t kMaxObjectIndex = 15;
+
+// Header fields: byte offsets from the start of the blob.
+inline constexpr std::size_t kMagicOffset = 0;
+inline constexpr std::size_t kVersionMajorOffset = 8;
+inline constexpr std::size_t kVersionMinorOffset = 10;
+inline constexpr std::size_t kByteOrderOffset = 12;
+inline constexpr std::size_t kTotalSizeOffset = 16;
+inline constexpr std::size_t kDimensionOffset = 20;
+inline constexpr std::size_t kSectionCountOffset = 21;
+inline constexpr std::size_t kRealSizeOffset = 22;
+inline constexpr std::size_t kDurationOffset = 24;
+inline constexpr std::size_t kTimeStepOffset = 28;
+inline constexpr std::size_t kPhaseSamplesOffset = 32;
+inline constexpr std::size_t kControlCostOffset = 36;
+inline constexpr std::size_t kSigmaCtrlOffset = 40;
+inline constexpr std::size_t kMinPrecisionOffset = 44;
+inline constexpr std::size_t kMaxPrecisionOffset = 48;
+inline constexpr std::size_t kLabelOffset = 52;
+inline constexpr std::size_t kLabelSize = 40;
+inline constexpr std::size_t kHeaderSize = 96;
+
+inline constexpr std::size_t kSectionHeaderSize = 4;  // role, K, P, reserved
+inline constexpr std::size_t kFrameRecordSize = 8;    // kind, object, reserved u16, weight f32
+inline constexpr std::size_t kChecksumSize = 4;
+
+enum class SectionRole : std::uint8_t { LeftArm = 0, RightArm = 1, RelativeMotion = 2 };
+
+// Reals per component: prior, phase mean, phase variance, then per frame the conditional's
+// offset (2D), slope (2D) and covariance upper triangle, row by row (2D (2D + 1) / 2).
+[[nodiscard]] constexpr std::size_t reals_per_frame(std::size_t d) {
+  return 2 * d + 2 * d + (2 * d) * (2 * d + 1) / 2;
+}
+[[nodiscard]] constexpr std::size_t component_record_size(std::size_t d, std::size_t frames) {
+  return kRealSize * (3 + frames * reals_per_frame(d));
+}
+[[nodiscard]] constexpr std::size_t section_size(std::size_t d, std::size_t components,
+                                                 std::size_t frames) {
+  return kSectionHeaderSize + frames * kFrameRecordSize +
+         components * component_record_size(d, frames);
+}
+
+}  // namespace birp::blob

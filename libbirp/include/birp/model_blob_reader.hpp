@@ -1,0 +1,280 @@
+#pragma once
+
+#include <cstring>
+#include <span>
+
+#include <birp/bimanual_model.hpp>
+#include <birp/byte_reader.hpp>
+#include <birp/crc32.hpp>
+#include <birp/model_blob_format.hpp>
+
+namespace birp {
+
+// Why a blob was refused, and where: the byte offset of the offending field, a short name for
+// it, and (when it applies) the section, component and frame it belongs to.
+struct BlobReport {
+  Status status = Status::Ok;
+  std::size_t offset = 0;
+  const char* field = "";
+  int section = -1;
+  int component = -1;
+  int frame = -1;
+};
+
+namespace detail {
+
+template <typename S, int D, int K, int P>
+class BlobParser {
+ public:
+  using Model = BimanualModel<S, D, K, P>;
+  static constexpr int N = 2 * D;
+
+  BlobParser(std::span<const std::byte> blob, Model& out) : blob_(blob), in_(blob), out_(out) {}
+
+  BlobReport parse() {
+    if (!header()) return report_;
+    for (std::size_t s = 0; s < sections_; ++s) {
+      section_ = static_cast<int>(s);
+      if (!section()) return report_;
+    }
+    section_ = -1;
+    if (in_.offset() != blob_.size() - blob::kChecksumSize) {
+      fail(Status::SizeMismatch, in_.offset(), "end of sections");
+    }
+    return report_;
+  }
+
+ private:
+  bool fail(Status status, std::size_t offset, const char* field) {
+    report_ = {status, offset, field, section_, component_, frame_};
+    return false;
+  }
+
+  bool header() {
+    if (blob_.size() < blob::kHeaderSize + blob::kChecksumSize) {
+      return fail(Status::SizeMismatch, 0, "header");
+    }
+    for (std::size_t i = 0; i < blob::kMagic.size(); ++i) {
+      if (static_cast<char>(blob_[i]) != blob::kMagic[i]) return fail(Status::BadMagic, 0, "magic");
+    }
+    in_.seek(blob::kVersionMajorOffset);
+    std::uint16_t major = 0;
+    std::uint16_t minor = 0;
+    std::uint32_t byte_order = 0;
+    std::uint32_t total = 0;
+    (void)(in_.u16(major) && in_.u16(minor) && in_.u32(byte_order) && in_.u32(total));
+    if (major != blob::kVersionMajor) {
+      return fail(Status::UnsupportedVersion, blob::kVersionMajorOffset, "format major version");
+    }
+    if (byte_order != blob::kByteOrderMark) {
+      return fail(
+          byte_order == blob::kSwappedByteOrderMark ? Status::WrongByteOrder : Status::BadMagic,
+          blob::kByteOrderOffset, "byte-order mark");
+    }
+    if (total != blob_.size())
+      return fail(Status::SizeMismatch, blob::kTotalSizeOffset, "total size");
+    ByteReader trailer(blob_, blob_.size() - blob::kChecksumSize);
+    std::uint32_t stored = 0;
+    (void)trailer.u32(stored);
+    if (crc32(blob_.first(blob_.size() - blob::kChecksumSize)) != stored) {
+      return fail(Status::BadChecksum, blob_.size() - blob::kChecksumSize, "checksum");
+    }
+    std::uint8_t dimension = 0;
+    std::uint8_t sections = 0;
+    std::uint8_t real_size = 0;
+    in_.seek(blob::kDimensionOffset);
+    (void)(in_.u8(dimension) && in_.u8(sections) && in_.u8(real_size));
+    if (dimension != D) return fail(Status::DimensionMismatch, blob::kDimensionOffset, "dimension");
+    if (real_size != blob::kRealSize) {
+      return fail(Status::UnsupportedVersion, blob::kRealSizeOffset, "real size");
+    }
+    if (sections != 2 && sections != 3) {
+      return fail(Status::InvalidArgument, blob::kSectionCountOffset, "section count");
+    }
+    sections_ = sections;
+    out_.has_relative_model = sections == 3;
+    std::uint16_t samples = 0;
+    if (!positive(blob::kDurationOffset, "duration", out_.timing.duration) ||
+        !positive(blob::kTimeStepOffset, "time step", out_.timing.time_step)) {
+      return false;
+    }
+    in_.seek(blob::kPhaseSamplesOffset);
+    (void)in_.u16(samples);
+    if (samples < 2)
+      return fail(Status::InvalidArgument, blob::kPhaseSamplesOffset, "phase samples");
+    out_.timing.phase_samples = samples;
+    const S grid = out_.timing.time_step * static_cast<S>(samples - 1);
+    if (std::abs(grid - out_.timing.duration) > S(1e-4) * out_.timing.duration) {
+      return fail(Status::InvalidArgument, blob::kTimeStepOffset,
+                  "time step x (samples - 1) != duration");
+    }
+    auto& t = out_.tracking;
+    if (!positive(blob::kControlCostOffset, "control cost", t.control_cost) ||
+        !real(blob::kSigmaCtrlOffset, "sigma_ctrl", t.sigma_ctrl) ||
+        !positive(blob::kMinPrecisionOffset, "min precision", t.min_precision) ||
+        !positive(blob::kMaxPrecisionOffset, "max precision", t.max_precision)) {
+      return false;
+    }
+    if (t.sigma_ctrl < S(0))
+      return fail(Status::InvalidArgument, blob::kSigmaCtrlOffset, "sigma_ctrl");
+    if (t.max_precision < t.min_precision) {
+      return fail(Status::InvalidArgument, blob::kMaxPrecisionOffset,
+                  "max precision < min precision");
+    }
+    if (!label()) return false;
+    in_.seek(blob::kHeaderSize);
+    return true;
+  }
+
+  bool label() {
+    bool ended = false;
+    for (std::size_t i = 0; i < blob::kLabelSize; ++i) {
+      const auto c = static_cast<unsigned char>(blob_[blob::kLabelOffset + i]);
+      ended = ended || c == 0;
+      if ((ended && c != 0) || (!ended && (c < 0x20 || c > 0x7E))) {
+        return fail(Status::InvalidArgument, blob::kLabelOffset + i, "label (printable ASCII)");
+      }
+      out_.label[i] = static_cast<char>(c);
+    }
+    return true;
+  }
+
+  bool section() {
+    const std::size_t start = in_.offset();
+    std::uint8_t role = 0;
+    std::uint8_t components = 0;
+    std::uint8_t frames = 0;
+    std::uint8_t reserved = 0;
+    if (!(in_.u8(role) && in_.u8(components) && in_.u8(frames) && in_.u8(reserved))) {
+      return fail(Status::SizeMismatch, start, "section header");
+    }
+    if (role != static_cast<std::uint8_t>(section_)) {
+      return fail(Status::InvalidArgument, start, "section role (left, right, relative in order)");
+    }
+    if (components == 0 || frames == 0)
+      return fail(Status::InvalidArgument, start + 1, "component or frame count");
+    if (components > K) return fail(Status::CapacityExceeded, start + 1, "component count");
+    if (frames > P) return fail(Status::CapacityExceeded, start + 2, "frame count");
+    if (start + blob::section_size(D, components, frames) > blob_.size() - blob::kChecksumSize) {
+      return fail(Status::SizeMismatch, start, "section length");
+    }
+    const bool relative_model =
+        role == static_cast<std::uint8_t>(blob::SectionRole::RelativeMotion);
+    auto& model = relative_model ? out_.relative : out_.arm[role];
+    bool seen_relative_frame = false;
+    for (std::size_t j = 0; j < frames; ++j) {
+      frame_ = static_cast<int>(j);
+      const std::size_t at = in_.offset();
+      std::uint8_t kind = 0;
+      std::uint8_t object = 0;
+      std::uint16_t unused = 0;
+      (void)(in_.u8(kind) && in_.u8(object) && in_.u16(unused));
+      const auto k = static_cast<FrameKind>(kind);
+      const bool arm_kind = k == FrameKind::Start || k == FrameKind::End ||
+                            k == FrameKind::Object || k == FrameKind::Relative;
+      const bool relative_kind =
+          k == FrameKind::RelativeStart || k == FrameKind::RelativeEnd || k == FrameKind::Object;
+      if (kind > static_cast<std::uint8_t>(FrameKind::RelativeEnd) ||
+          (relative_model ? !relative_kind : !arm_kind) ||
+          (k == FrameKind::Relative && seen_relative_frame)) {
+        return fail(Status::InvalidArgument, at, "frame kind");
+      }
+      seen_relative_frame = seen_relative_frame || k == FrameKind::Relative;
+      if (object > blob::kMaxObjectIndex)
+        return fail(Status::InvalidArgument, at + 1, "object index");
+      model.frame[j].kind = k;
+      model.frame[j].object = object;
+      if (!positive(in_.offset(), "frame weight", model.frame[j].weight)) return false;
+    }
+    frame_ = -1;
+    S prior_sum = S(0);
+    for (std::size_t k = 0; k < components; ++k) {
+      component_ = static_cast<int>(k);
+      if (!component(model.component[k], frames)) return false;
+      prior_sum += model.component[k].prior;
+    }
+    component_ = -1;
+    if (std::abs(prior_sum - S(1)) > S(1e-4))
+      return fail(Status::InvalidArgument, start, "priors (sum != 1)");
+    model.components = components;
+    model.frames = frames;
+    return true;
+  }
+
+  bool component(PhaseComponent<S, D, P>& c, std::size_t frames) {
+    if (!real(in_.offset(), "prior", c.prior)) return false;
+    if (c.prior < S(0)) return fail(Status::InvalidArgument, in_.offset() - 4, "prior");
+    if (!real(in_.offset(), "phase mean", c.phase_mean) ||
+        !positive(in_.offset(), "phase variance", c.phase_variance)) {
+      return false;
+    }
+    for (std::size_t j = 0; j < frames; ++j) {
+      frame_ = static_cast<int>(j);
+      auto& conditional = c.in_frame[j];
+      for (int i = 0; i < N; ++i) {
+        if (!real(in_.offset(), "conditional offset", conditional.offset[i])) return false;
+      }
+      for (int i = 0; i < N; ++i) {
+        if (!real(in_.offset(), "conditional slope", conditional.slope(i, 0))) return false;
+      }
+      const std::size_t at = in_.offset();
+      for (int r = 0; r < N; ++r) {
+        for (int col = r; col < N; ++col) {
+          if (!real(in_.offset(), "conditional covariance", conditional.covariance(r, col)))
+            return false;
+          conditional.covariance(col, r) = conditional.covariance(r, col);
+        }
+      }
+      Cholesky<S, N> factor;
+      if (!is_ok(factor.compute(conditional.covariance))) {
+        return fail(Status::NotPositiveDefinite, at, "conditional covariance");
+      }
+    }
+    frame_ = -1;
+    return true;
+  }
+
+  bool real(std::size_t at, const char* field, S& out) {
+    in_.seek(at);
+    float v = 0.0F;
+    if (!in_.f32(v)) return fail(Status::SizeMismatch, at, field);
+    if (!std::isfinite(v)) return fail(Status::NonFinite, at, field);
+    out = static_cast<S>(v);
+    return true;
+  }
+
+  bool positive(std::size_t at, const char* field, S& out) {
+    if (!real(at, field, out)) return false;
+    return out > S(0) || fail(Status::InvalidArgument, at, field);
+  }
+
+  std::span<const std::byte> blob_;
+  ByteReader in_;
+  Model& out_;
+  BlobReport report_{};
+  std::size_t sections_ = 0;
+  int section_ = -1;
+  int component_ = -1;
+  int frame_ = -1;
+};
+
+}  // namespace detail
+
+// Validates a model blob (docs/model-blob.md) and reads it into `out`, without allocating:
+// magic, version, byte order, size, checksum, dimension against D, counts against the capacity
+// K and P, every real finite, every covariance positive definite, priors summing to one. On
+// failure `out` holds no usable model (its counts are zero) and the report says why and where.
+template <typename S, int D, int K, int P>
+[[nodiscard]] BlobReport read_model_blob(std::span<const std::byte> blob,
+                                         BimanualModel<S, D, K, P>& out) {
+  const BlobReport report = detail::BlobParser<S, D, K, P>(blob, out).parse();
+  if (!is_ok(report.status)) {
+    for (auto& arm : out.arm)
+      arm.components = arm.frames = 0;
+    out.relative.components = out.relative.frames = 0;
+    out.has_relative_model = false;
+  }
+  return report;
+}
+
+}  // namespace birp
