@@ -9,3 +9,9 @@ function(birp_benchmark name)
 endfunction()
 
 birp_benchmark(libbirp_bench product_of_experts_bench.cpp linear_quadratic_tracker_bench.cpp)
+
+if(BIRP_HOSTED)
+  birp_benchmark(runtime_bench runtime_cycle_bench.cpp)
+  target_link_libraries(runtime_bench PRIVATE birp::runtime)
+  target_compile_definitions(runtime_bench PRIVATE BIRP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
+endif()

@@ -1,0 +1,296 @@
+#pragma once
+
+#include <array>
+#include <runtime/controller_config.hpp>
+#include <runtime/cycle_io.hpp>
+#include <runtime/horizon_planner.hpp>
+#include <runtime/joint_commander.hpp>
+#include <runtime/leader_monitor.hpp>
+#include <span>
+
+#include <birp/model_blob_reader.hpp>
+#include <birp/task_parameters.hpp>
+
+namespace birp::runtime {
+
+// The robot-side controller (method.md section 7). Fixed capacity: K components and P frames
+// per model, a horizon of N steps, NJ joints per arm; position-only (D = 3). Everything that does
+// not change during a task is prepared by configure(); cycle() then never allocates, blocks,
+// throws or prints, and reports its own compute time when given a clock.
+//
+// Per cycle in leader-follower mode: supervise the leader's pose (staleness, jumps, NaN) ->
+// advance the phase -> reference over the horizon with the relative frame at the leader
+// (predicted at constant velocity) -> Riccati (quadratic part cached between phase-grid steps,
+// linear terms every cycle) -> first control -> next Cartesian state -> IK -> joint limits and
+// per-cycle steps. Synergistic mode runs both arms, each relative to the other's latest
+// commanded state (one Gauss-Seidel sweep per cycle). Tracking mode follows given motions.
+//
+// Objects are large (a model, two planners): give them static storage.
+template <typename S, int K, int P, int N, int NJ>
+class Controller {
+ public:
+  static constexpr int D = 3;
+  static constexpr int Nx = 2 * D;
+  using Model = BimanualModel<S, D, K, P>;
+  using Task = TaskParameters<S, D>;
+  using Config = ControllerConfig<S, NJ>;
+  using Chains = std::array<SerialChain<S, NJ>, 2>;
+  using State = Vec<S, Nx>;
+  using Clock = std::uint64_t (*)();  // monotonic nanoseconds
+
+  // Leader-follower or synergistic: validates the blob, binds the models to the task.
+  [[nodiscard]] BlobReport configure(std::span<const std::byte> blob, const Task& task,
+                                     const Config& config, const Chains& chains) {
+    started_ = false;
+    configured_ = false;
+    if (config.mode == ControlMode::Tracking) return {Status::InvalidArgument, 0, "mode"};
+    const BlobReport report = read_model_blob<S, D, K, P>(blob, model_);
+    if (!is_ok(report.status)) return report;
+    if (!config.use_relative_frame) {
+      for (auto& arm : model_.arm) {
+        for (std::size_t j = 0; j < arm.frames; ++j) {
+          if (arm.frame[j].kind == FrameKind::Relative) arm.frame[j].weight = S(0);
+        }
+      }
+    }
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (!commands(config, a)) continue;
+      std::array<TaskFrame<S, D>, kSlots<P>> frames;
+      const auto& model = model_.of(a);
+      if (const Status s = resolve_frames(task, a, model, frames); !is_ok(s)) {
+        return {s, 0, "task frames"};
+      }
+      if (const Status s = planner_[index(a)].bind_model(
+              model, {frames.data(), model.frames}, model_.timing, model_.tracking, config.horizon);
+          !is_ok(s)) {
+        return {s, 0, "binding the model to the task"};
+      }
+    }
+    return {finish_configure(config, chains), 0, "configuration"};
+  }
+
+  // Tracking mode: both arms follow motions sampled every time_step (the caller keeps the
+  // storage alive for the task).
+  [[nodiscard]] Status configure_tracking(std::array<std::span<const State>, 2> motions,
+                                          S time_step, S control_cost, const Config& config,
+                                          const Chains& chains) {
+    started_ = false;
+    configured_ = false;
+    if (config.mode != ControlMode::Tracking) return Status::InvalidArgument;
+    Mat<S, Nx, Nx> precision = Mat<S, Nx, Nx>::Zero();
+    precision.template topLeftCorner<D, D>().diagonal().setConstant(
+        config.tracking_position_precision);
+    precision.template bottomRightCorner<D, D>().diagonal().setConstant(
+        config.tracking_velocity_precision);
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (const Status s = planner_[index(a)].bind_motion(motions[index(a)], time_step, precision,
+                                                          control_cost, config.horizon);
+          !is_ok(s)) {
+        return s;
+      }
+    }
+    return finish_configure(config, chains);
+  }
+
+  void set_clock(Clock clock) { clock_ = clock; }
+
+  // The task starts where the arms are: the commanded state is the measured joints' tool
+  // position at rest, and the phase clock starts at 0.
+  [[nodiscard]] Status start(const CycleInput<S, NJ>& input) {
+    started_ = false;
+    if (!configured_) return Status::InvalidArgument;
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (!commands(config_, a)) continue;
+      const JointFeedback<S, NJ>& feedback = input.joints[index(a)];
+      if (!feedback.valid) return Status::InvalidArgument;
+      Vec<S, D> position;
+      if (const Status s = commander_[index(a)].reset(feedback.position, position); !is_ok(s)) {
+        return s;
+      }
+      state_[index(a)] = State::Zero();
+      state_[index(a)].template head<D>() = position;
+    }
+    leader_.reset();
+    phase_time_ = S(0);
+    started_ = true;
+    return Status::Ok;
+  }
+
+  [[nodiscard]] CycleOutput<S, D, NJ> cycle(const CycleInput<S, NJ>& input) {
+    const std::uint64_t begin = clock_ != nullptr ? clock_() : 0;
+    CycleOutput<S, D, NJ> out;
+    if (started_) run(input, out);
+    if (clock_ != nullptr) out.compute_ns = clock_() - begin;
+    return out;
+  }
+
+  [[nodiscard]] bool started() const { return started_; }
+  [[nodiscard]] const Model& model() const { return model_; }
+
+ private:
+  [[nodiscard]] static bool commands(const Config& config, Arm a) {
+    return config.mode != ControlMode::LeaderFollower || a == config.follower;
+  }
+
+  [[nodiscard]] Status finish_configure(const Config& config, const Chains& chains) {
+    if (!(config.control_period > S(0)) || !(config.stale_timeout > S(0)) ||
+        !(config.max_leader_speed > S(0)) || config.jump_confirmation < 1 ||
+        !(config.hold_deceleration > S(0)) || !(config.max_cartesian_speed > S(0))) {
+      return Status::InvalidArgument;
+    }
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (!commands(config, a)) continue;
+      if (const Status s = commander_[index(a)].configure(
+              chains[index(a)], config.rest_posture[index(a)], config.control_period,
+              config.joint_velocity_scale, config.joint_limit_margin, config.ik_iterations,
+              config.ik_tolerance, config.posture_gain);
+          !is_ok(s)) {
+        return s;
+      }
+    }
+    if (const Status s = make_double_integrator<S, D>(config.control_period, period_); !is_ok(s)) {
+      return s;
+    }
+    leader_.configure(config.stale_timeout, config.max_leader_speed, config.jump_confirmation,
+                      config.leader_velocity_time_constant);
+    config_ = config;
+    configured_ = true;
+    return Status::Ok;
+  }
+
+  void run(const CycleInput<S, NJ>& input, CycleOutput<S, D, NJ>& out) {
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      const bool active = commands(config_, a);
+      out.arm[index(a)].active = active;
+      const JointFeedback<S, NJ>& feedback = input.joints[index(a)];
+      if (active && feedback.valid && !feedback.position.allFinite())
+        out.events.feedback_non_finite = true;
+    }
+    LeaderEstimate<S> leader;
+    if (config_.mode == ControlMode::LeaderFollower) {
+      leader = leader_.update(input.leader, input.now, out.events);
+    }
+    CycleStatus status = CycleStatus::Tracking;
+    if (out.events.feedback_non_finite) {
+      status = CycleStatus::HoldingNonFinite;
+    } else if (config_.mode == ControlMode::LeaderFollower && !leader.available) {
+      status = CycleStatus::WaitingForLeader;
+    } else if (config_.mode == ControlMode::LeaderFollower && leader.stale) {
+      status = CycleStatus::HoldingStaleLeader;
+    }
+    if (status == CycleStatus::Tracking) status = track(leader, out);
+    if (status == CycleStatus::HoldingStaleLeader) hold(out);
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      ArmCommand<S, D, NJ>& command = out.arm[index(a)];
+      if (!command.active) continue;
+      command.joint_targets = commander_[index(a)].targets();
+      command.commanded = state_[index(a)];
+    }
+    out.status = status;
+    out.phase = phase();
+  }
+
+  // One planning step per active arm (left before right: Gauss-Seidel in synergistic mode). A
+  // failure anywhere leaves every arm at its last safe targets.
+  [[nodiscard]] CycleStatus track(const LeaderEstimate<S>& leader, CycleOutput<S, D, NJ>& out) {
+    std::array<State, 2> next = state_;
+    std::array<JointCommand<S, NJ>, 2> joint{};
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (!out.arm[index(a)].active) continue;
+      State relative = State::Zero();
+      if (config_.mode == ControlMode::LeaderFollower) {
+        relative << leader.position, leader.velocity;
+      } else if (config_.mode == ControlMode::Synergistic) {
+        relative = next[index(other(a))];  // the other arm's latest commanded state
+      }
+      Vec<S, D> acceleration;
+      bool refreshed = false;
+      if (!is_ok(planner_[index(a)].plan(phase_time_, state_[index(a)], relative, acceleration,
+                                         out.arm[index(a)].reference, refreshed,
+                                         config_.refactorize_every_cycle))) {
+        return CycleStatus::HoldingNonFinite;
+      }
+      out.events.quadratic_refreshed = out.events.quadratic_refreshed || refreshed;
+      State x = period_.A * state_[index(a)] + period_.B * acceleration;
+      limit_speed(x);
+      if (!is_ok(commander_[index(a)].command(x.template head<D>(), joint[index(a)]))) {
+        return CycleStatus::HoldingNonFinite;
+      }
+      const JointCommand<S, NJ>& j = joint[index(a)];
+      out.events.ik_unreachable = out.events.ik_unreachable || j.unreachable;
+      out.events.joint_limited = out.events.joint_limited || j.limited;
+      if (j.unreachable || j.limited) {
+        // Where the arm can actually go: the commanded state follows it, so nothing winds up.
+        x.template tail<D>() =
+            (j.position - state_[index(a)].template head<D>()) / config_.control_period;
+        x.template head<D>() = j.position;
+      }
+      if (!x.allFinite()) return CycleStatus::HoldingNonFinite;
+      next[index(a)] = x;
+    }
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (out.arm[index(a)].active) commander_[index(a)].commit(joint[index(a)]);
+    }
+    state_ = next;
+    phase_time_ += config_.control_period;
+    return finished() ? CycleStatus::Finished : CycleStatus::Tracking;
+  }
+
+  // Decelerates every active arm at the configured rate and holds it.
+  void hold(CycleOutput<S, D, NJ>& out) {
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (!out.arm[index(a)].active) continue;
+      State& x = state_[index(a)];
+      const Vec<S, D> v = x.template tail<D>();
+      const S speed = v.norm();
+      const S slowdown = config_.hold_deceleration * config_.control_period;
+      const Vec<S, D> slower =
+          speed > slowdown ? Vec<S, D>(v * (S(1) - slowdown / speed)) : Vec<S, D>::Zero();
+      State held = x;
+      held.template head<D>() += config_.control_period * slower;
+      held.template tail<D>() = slower;
+      JointCommand<S, NJ> j;
+      if (!is_ok(commander_[index(a)].command(held.template head<D>(), j))) continue;
+      commander_[index(a)].commit(j);
+      held.template head<D>() = j.position;
+      x = held;
+      out.arm[index(a)].reference = x;
+    }
+  }
+
+  void limit_speed(State& x) const {
+    const S speed = x.template tail<D>().norm();
+    if (speed > config_.max_cartesian_speed)
+      x.template tail<D>() *= config_.max_cartesian_speed / speed;
+  }
+
+  [[nodiscard]] bool finished() const {
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (!commands(config_, a)) continue;
+      if (phase_time_ < planner_[index(a)].duration()) return false;
+      if (state_[index(a)].template tail<D>().norm() > S(1e-3)) return false;
+    }
+    return true;
+  }
+
+  [[nodiscard]] S phase() const {
+    const S duration =
+        planner_[index(commands(config_, Arm::Left) ? Arm::Left : Arm::Right)].duration();
+    const S s = phase_time_ / duration;
+    return s > S(1) ? S(1) : s;
+  }
+
+  Model model_{};
+  std::array<HorizonPlanner<S, K, P, N>, 2> planner_{};
+  std::array<JointCommander<S, NJ>, 2> commander_{};
+  std::array<State, 2> state_{};
+  LeaderMonitor<S> leader_{};
+  LinearSystem<S, Nx, D> period_{};
+  Config config_{};
+  S phase_time_ = S(0);
+  Clock clock_ = nullptr;
+  bool configured_ = false;
+  bool started_ = false;
+};
+
+}  // namespace birp::runtime

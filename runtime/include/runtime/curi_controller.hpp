@@ -1,0 +1,35 @@
+#pragma once
+
+#include <runtime/controller.hpp>
+
+#include <birp/curi_arms.hpp>
+
+namespace birp::runtime {
+
+// The documented default instantiation for CURI: position D = 3, up to 8 components and 4 frames
+// per arm model (start, end, an object, relative), a horizon of up to 100 steps, 7 joints, double
+// precision (the controllers it targets, Cortex-A53 and Cortex-M7, have double-precision FPUs).
+inline constexpr int kCuriComponents = 8;
+inline constexpr int kCuriFrames = 4;
+inline constexpr int kCuriHorizon = 100;
+using CuriController =
+    Controller<double, kCuriComponents, kCuriFrames, kCuriHorizon, curi::kArmJoints>;
+using CuriChains = CuriController::Chains;
+
+// How this robot is built and what its hands hold: configuration, not constants (curi.md).
+struct CuriArmSetup {
+  curi::TorsoAngles torso{};
+  curi::ArmMount mount = curi::ArmMount::V2;
+  curi::Tool tool = curi::Tool::HandTcp;
+};
+
+[[nodiscard]] Status make_curi_chains(const CuriArmSetup& setup, CuriChains& out);
+
+// The Panda "ready" posture, mirrored for the right arm (q_right = [-q1, q2, -q3, q4, -q5, q6,
+// q7]).
+[[nodiscard]] Vec<double, curi::kArmJoints> curi_ready_posture(Arm arm);
+
+// ControllerConfig defaults with CURI's rest postures.
+[[nodiscard]] ControllerConfig<double, curi::kArmJoints> curi_default_config();
+
+}  // namespace birp::runtime

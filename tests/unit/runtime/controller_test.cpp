@@ -1,0 +1,217 @@
+#include <gtest/gtest.h>
+
+#include "controller_fixture.hpp"
+
+namespace birp::runtime {
+namespace {
+
+using testing::CuriControllerFixture;
+
+class ControllerTest : public ::testing::Test, public CuriControllerFixture {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(configure(testing::golden_blob()).status, Status::Ok);
+    ASSERT_EQ(controller->start(input), Status::Ok);
+  }
+  const Vec<double, 3> leader_start = task.start[index(Arm::Right)].origin.head<3>();
+};
+
+// Per-cycle steps never exceed the joints' velocity limits (scaled) times the period.
+void expect_within_step_limits(const CuriChains& chains, const ControllerConfig<double, 7>& config,
+                               const Vec<double, 7>& before, const Vec<double, 7>& after) {
+  const Vec<double, 7> limit =
+      config.joint_velocity_scale * config.control_period * chains[0].max_velocity;
+  EXPECT_TRUE(((after - before).cwiseAbs().array() <= limit.array() * (1 + 1e-12)).all())
+      << (after - before).transpose();
+}
+
+TEST(Controller, RefusesACorruptBlobAndNeverStarts) {
+  CuriControllerFixture f;
+  auto blob = testing::golden_blob();
+  blob[300] ^= std::byte{0x10};
+  const BlobReport report = f.configure(blob);
+  EXPECT_EQ(report.status, Status::BadChecksum);
+  EXPECT_EQ(f.controller->start(f.input), Status::InvalidArgument);
+  const Vec<double, 3> leader = f.task.start[0].origin.head<3>();
+  EXPECT_EQ(f.step(&leader).status, CycleStatus::NotStarted);
+}
+
+TEST(Controller, RefusesTasksMissingAFrameTheModelNeeds) {
+  CuriControllerFixture f;
+  f.config.mode = ControlMode::Synergistic;  // the right arm's model needs object 1
+  f.task.object_count = 1;
+  EXPECT_EQ(f.configure(testing::golden_blob()).status, Status::InvalidArgument);
+}
+
+TEST_F(ControllerTest, WaitsForTheLeaderThenTracks) {
+  const Vec<double, 7> start = curi_ready_posture(Arm::Left);
+  for (int i = 0; i < 10; ++i) {
+    const auto out = step(nullptr);
+    EXPECT_EQ(out.status, CycleStatus::WaitingForLeader);
+    EXPECT_EQ(out.arm[index(Arm::Left)].joint_targets,
+              start);  // the ready posture is within limits
+    EXPECT_FALSE(out.arm[index(Arm::Right)].active);
+    EXPECT_EQ(out.phase, 0.0);
+  }
+  const auto out = step(&leader_start);
+  EXPECT_EQ(out.status, CycleStatus::Tracking);
+  EXPECT_TRUE(out.events.leader_sample_accepted);
+  EXPECT_TRUE(out.events.quadratic_refreshed);  // the first window
+  EXPECT_GT(out.phase, 0.0);
+}
+
+// The stream stops: after the timeout the follower decelerates at the configured rate to a
+// standstill and holds, with the phase frozen; when samples return, tracking resumes.
+TEST_F(ControllerTest, StaleLeaderDeceleratesAndHolds) {
+  Vec<double, 3> leader = leader_start;
+  CycleOutput<double, 3, 7> out;
+  for (int i = 0; i < 400; ++i) {
+    leader.y() -= 0.0002;  // 0.2 m/s sideways
+    out = step(&leader);
+  }
+  ASSERT_EQ(out.status, CycleStatus::Tracking);
+  double speed = 0.0;
+  double frozen_phase = -1.0;
+  bool reached_standstill = false;
+  int stale_cycles = 0;
+  for (int i = 0; i < 2000; ++i) {
+    out = step(nullptr);
+    const double v = out.arm[0].commanded.tail<3>().norm();
+    if (out.status != CycleStatus::HoldingStaleLeader) {
+      EXPECT_LE(now - input.leader.received, config.stale_timeout + 1e-9);
+      speed = v;
+      continue;
+    }
+    if (frozen_phase < 0) frozen_phase = out.phase;
+    EXPECT_EQ(out.phase, frozen_phase);
+    ++stale_cycles;
+    EXPECT_LE(v, speed + 1e-12);
+    EXPECT_GE(v, speed - config.hold_deceleration * config.control_period - 1e-9);
+    speed = v;
+    reached_standstill = reached_standstill || v == 0.0;
+  }
+  EXPECT_GT(stale_cycles, 1900);
+  EXPECT_TRUE(reached_standstill);
+  const auto held = out;
+  out = step(nullptr);
+  EXPECT_EQ(out.arm[0].joint_targets, held.arm[0].joint_targets);  // holding still
+  EXPECT_EQ(out.phase, held.phase);
+  out = step(&leader);
+  EXPECT_EQ(out.status, CycleStatus::Tracking);
+  EXPECT_GT(out.phase, held.phase);
+}
+
+TEST_F(ControllerTest, NonFiniteLeaderSamplesAreRejectedAndReported) {
+  for (int i = 0; i < 50; ++i)
+    step(&leader_start);
+  const Vec<double, 3> nan(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  const auto out = step(&nan);
+  EXPECT_TRUE(out.events.leader_non_finite_rejected);
+  EXPECT_EQ(out.status, CycleStatus::Tracking);  // the last good sample is still fresh
+  EXPECT_TRUE(out.arm[0].joint_targets.allFinite());
+  CycleOutput<double, 3, 7> later;
+  for (int i = 0; i < 100; ++i)
+    later = step(&nan);
+  EXPECT_EQ(later.status, CycleStatus::HoldingStaleLeader);
+  EXPECT_TRUE(later.arm[0].joint_targets.allFinite());
+}
+
+TEST_F(ControllerTest, NonFiniteFeedbackHoldsTheLastSafeTargets) {
+  CycleOutput<double, 3, 7> out;
+  for (int i = 0; i < 50; ++i)
+    out = step(&leader_start);
+  const Vec<double, 7> last = out.arm[0].joint_targets;
+  input.joints[0].position[3] = std::numeric_limits<double>::infinity();
+  out = step(&leader_start);
+  EXPECT_EQ(out.status, CycleStatus::HoldingNonFinite);
+  EXPECT_TRUE(out.events.feedback_non_finite);
+  EXPECT_EQ(out.arm[0].joint_targets, last);
+  input.joints[0].position = last;
+  out = step(&leader_start);
+  EXPECT_EQ(out.status, CycleStatus::Tracking);
+}
+
+// A leader that jumps, and one that goes out of reach: the reactions are reported, the targets
+// stay finite, within limits, and within the per-cycle step limits throughout.
+TEST_F(ControllerTest, JumpsAndUnreachableLeadersStayWithinLimits) {
+  CycleOutput<double, 3, 7> out = step(&leader_start);
+  bool jump_reported = false;
+  bool unreachable_reported = false;
+  bool limited = false;
+  for (int i = 0; i < 3000; ++i) {
+    Vec<double, 3> leader = leader_start;
+    if (i % 500 == 100) leader += Vec<double, 3>(0.3, 0.3, 0.0);  // a one-sample jump
+    if (i > 1500) leader = Vec<double, 3>(3.0, -2.0, 0.5);        // far out of reach
+    const Vec<double, 7> before = out.arm[0].joint_targets;
+    out = step(&leader);
+    jump_reported = jump_reported || out.events.leader_jump_rejected;
+    unreachable_reported = unreachable_reported || out.events.ik_unreachable;
+    limited = limited || out.events.joint_limited;
+    ASSERT_TRUE(out.arm[0].joint_targets.allFinite()) << i;
+    EXPECT_TRUE(within_limits(chains[0], out.arm[0].joint_targets));
+    expect_within_step_limits(chains, config, before, out.arm[0].joint_targets);
+  }
+  EXPECT_TRUE(jump_reported);
+  EXPECT_TRUE(unreachable_reported || limited);
+}
+
+// The quadratic part is recomputed once per phase-grid step, not every cycle.
+TEST_F(ControllerTest, RefreshesTheQuadraticPartOncePerGridStep) {
+  const double duration = controller->model().timing.duration;
+  const double grid = controller->model().timing.time_step;
+  const int cycles = static_cast<int>(duration / config.control_period);
+  int refreshes = 0;
+  for (int i = 0; i < cycles; ++i)
+    refreshes += step(&leader_start).events.quadratic_refreshed ? 1 : 0;
+  const int grid_steps = static_cast<int>(std::lround(duration / grid));
+  EXPECT_NEAR(refreshes, grid_steps, 2);
+  EXPECT_LT(refreshes * 20, cycles);
+}
+
+TEST(ControllerModes, SynergisticCommandsBothArms) {
+  CuriControllerFixture f;
+  f.config.mode = ControlMode::Synergistic;
+  ASSERT_EQ(f.configure(testing::golden_blob()).status, Status::Ok);
+  ASSERT_EQ(f.controller->start(f.input), Status::Ok);
+  CycleOutput<double, 3, 7> out;
+  for (int i = 0; i < 500; ++i)
+    out = f.step(nullptr);
+  EXPECT_EQ(out.status, CycleStatus::Tracking);
+  EXPECT_TRUE(out.arm[0].active);
+  EXPECT_TRUE(out.arm[1].active);
+  EXPECT_NE(out.arm[0].joint_targets, curi_ready_posture(Arm::Left));
+  EXPECT_NE(out.arm[1].joint_targets, curi_ready_posture(Arm::Right));
+}
+
+// Tracking mode follows a reachable straight-line motion: the hand ends at its end.
+TEST(ControllerModes, TrackingFollowsAPreGeneratedMotion) {
+  CuriControllerFixture f;
+  f.config.mode = ControlMode::Tracking;
+  std::array<std::vector<Vec<double, 6>>, 2> motions;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    const Vec<double, 3> from = f.task.start[index(a)].origin.head<3>();
+    const Vec<double, 3> to = from + Vec<double, 3>(-0.15, 0.0, 0.1);
+    for (int i = 0; i <= 100; ++i) {
+      Vec<double, 6> x;
+      x << from + (to - from) * (i / 100.0), (to - from) / 2.0;
+      motions[index(a)].push_back(x);
+    }
+  }
+  ASSERT_EQ(
+      f.controller->configure_tracking({motions[0], motions[1]}, 0.02, 1e-2, f.config, f.chains),
+      Status::Ok);
+  ASSERT_EQ(f.controller->start(f.input), Status::Ok);
+  CycleOutput<double, 3, 7> out;
+  for (int i = 0; i < 3000; ++i)
+    out = f.step(nullptr);
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    RigidTransform<double> hand;
+    ASSERT_EQ(forward_kinematics(f.chains[index(a)], out.arm[index(a)].joint_targets, hand),
+              Status::Ok);
+    EXPECT_LT((hand.translation - motions[index(a)].back().head<3>()).norm(), 2e-3);
+  }
+  EXPECT_EQ(out.status, CycleStatus::Finished);
+}
+
+}  // namespace
+}  // namespace birp::runtime
