@@ -26,8 +26,8 @@ std::vector<std::byte> golden_blob() {
 // golden model (left arm: 2 components, 3 frames; right arm: 3 components, 2 frames), horizon N
 // from the argument. "Full" recomputes the Riccati quadratic part every cycle (the worst case,
 // and what rotating frames would need); "Cached" is the normal cycle, where it is recomputed
-// only when the phase crosses a grid step (about one cycle in 40 here; those cycles are
-// included in the cached figure).
+// in slices in the background and swapped in when the phase crosses a grid step, so every cycle
+// costs about the same.
 void RuntimeCycle(benchmark::State& state, ControlMode mode, bool full) {
   auto controller = std::make_unique<CuriController>();
   CuriChains chains;

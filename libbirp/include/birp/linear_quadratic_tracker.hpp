@@ -27,6 +27,30 @@ struct TrackerStep {
   Vec<S, Nu> feedforward = Vec<S, Nu>::Zero();          // k_t
 };
 
+// One step of the quadratic part's backward recursion: from the value matrix P = P_{t+1}, the
+// step's gains (K_t, the target gain, A - B K_t) and, in place, P = P_t for the step's Q_t.
+// Inputs are not validated here (factorize_tracking does that); a non-positive-definite
+// R + B^T P B or a non-finite P is still reported. Lets a caller spread a factorisation over
+// several control cycles.
+template <typename S, int Nx, int Nu>
+[[nodiscard]] Status riccati_step(const LinearSystem<S, Nx, Nu>& system, const Mat<S, Nu, Nu>& R,
+                                  const Mat<S, Nx, Nx>& Q, Mat<S, Nx, Nx>& P,
+                                  TrackerStep<S, Nx, Nu>& step) {
+  const auto& A = system.A;
+  const auto& B = system.B;
+  const Mat<S, Nu, Nx> bt_p = B.transpose() * P;
+  Cholesky<S, Nu> h_factor;
+  if (const Status s = h_factor.compute(R + bt_p * B); !is_ok(s)) return s;
+  step.feedback = h_factor.solve(Mat<S, Nu, Nx>(bt_p * A));
+  step.target_gain = h_factor.solve(Mat<S, Nu, Nx>(B.transpose()));
+  step.closed_loop = A - B * step.feedback;
+  // Joseph form: a sum of PSD terms, so P stays PSD under round-off.
+  P = Q + step.feedback.transpose() * R * step.feedback +
+      step.closed_loop.transpose() * P * step.closed_loop;
+  symmetrize(P);
+  return P.allFinite() ? Status::Ok : Status::NonFinite;
+}
+
 // Quadratic part. Q holds T = steps.size() + 1 precisions.
 template <typename S, int Nx, int Nu>
 [[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
@@ -39,23 +63,9 @@ template <typename S, int Nx, int Nu>
   for (const auto& q : Q) {
     if (const Status s = check_psd<S, Nx>(q); !is_ok(s)) return s;
   }
-  const auto& A = system.A;
-  const auto& B = system.B;
   Mat<S, Nx, Nx> P = Q.back();
-  Cholesky<S, Nu> h_factor;
   for (std::size_t i = steps.size(); i-- > 0;) {
-    TrackerStep<S, Nx, Nu>& step = steps[i];
-    const Mat<S, Nu, Nx> bt_p = B.transpose() * P;
-    const Mat<S, Nu, Nu> H = R + bt_p * B;
-    if (const Status s = h_factor.compute(H); !is_ok(s)) return s;
-    step.feedback = h_factor.solve(Mat<S, Nu, Nx>(bt_p * A));
-    step.target_gain = h_factor.solve(Mat<S, Nu, Nx>(B.transpose()));
-    step.closed_loop = A - B * step.feedback;
-    // Joseph form: a sum of PSD terms, so P stays PSD under round-off.
-    P = Q[i] + step.feedback.transpose() * R * step.feedback +
-        step.closed_loop.transpose() * P * step.closed_loop;
-    symmetrize(P);
-    if (!P.allFinite()) return Status::NonFinite;
+    if (const Status s = riccati_step<S, Nx, Nu>(system, R, Q[i], P, steps[i]); !is_ok(s)) return s;
   }
   return Status::Ok;
 }

@@ -60,8 +60,9 @@ class Controller {
       if (const Status s = resolve_frames(task, a, model, frames); !is_ok(s)) {
         return {s, 0, "task frames"};
       }
-      if (const Status s = planner_[index(a)].bind_model(
-              model, {frames.data(), model.frames}, model_.timing, model_.tracking, config.horizon);
+      if (const Status s =
+              planner_[index(a)].bind_model(model, {frames.data(), model.frames}, model_.timing,
+                                            model_.tracking, config.horizon, config.control_period);
           !is_ok(s)) {
         return {s, 0, "binding the model to the task"};
       }
@@ -83,8 +84,9 @@ class Controller {
     precision.template bottomRightCorner<D, D>().diagonal().setConstant(
         config.tracking_velocity_precision);
     for (const Arm a : {Arm::Left, Arm::Right}) {
-      if (const Status s = planner_[index(a)].bind_motion(motions[index(a)], time_step, precision,
-                                                          control_cost, config.horizon);
+      if (const Status s =
+              planner_[index(a)].bind_motion(motions[index(a)], time_step, precision, control_cost,
+                                             config.horizon, config.control_period);
           !is_ok(s)) {
         return s;
       }
@@ -109,6 +111,7 @@ class Controller {
       }
       state_[index(a)] = State::Zero();
       state_[index(a)].template head<D>() = position;
+      if (const Status s = planner_[index(a)].prime(S(0)); !is_ok(s)) return s;
     }
     leader_.reset();
     phase_time_ = S(0);

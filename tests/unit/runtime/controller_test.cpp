@@ -56,7 +56,7 @@ TEST_F(ControllerTest, WaitsForTheLeaderThenTracks) {
   const auto out = step(&leader_start);
   EXPECT_EQ(out.status, CycleStatus::Tracking);
   EXPECT_TRUE(out.events.leader_sample_accepted);
-  EXPECT_TRUE(out.events.quadratic_refreshed);  // the first window
+  EXPECT_FALSE(out.events.quadratic_refreshed);  // the first window was factorised by start()
   EXPECT_GT(out.phase, 0.0);
 }
 

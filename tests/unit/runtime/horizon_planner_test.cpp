@@ -1,0 +1,118 @@
+#include <memory>
+#include <runtime/horizon_planner.hpp>
+
+#include <gtest/gtest.h>
+
+#include <birp/model_blob_reader.hpp>
+#include <birp/task_parameters.hpp>
+
+#include "controller_fixture.hpp"
+
+namespace birp::runtime {
+namespace {
+
+using Planner = HorizonPlanner<double, 8, 4, 100>;
+using State = Vec<double, 6>;
+
+struct PlannerSetup {
+  std::unique_ptr<BimanualModel<double, 3, 8, 4>> model =
+      std::make_unique<BimanualModel<double, 3, 8, 4>>();
+  std::array<TaskFrame<double, 3>, 4> frames{};
+
+  PlannerSetup() {
+    const auto blob = testing::golden_blob();
+    EXPECT_EQ((read_model_blob<double, 3, 8, 4>(blob, *model).status), Status::Ok);
+    TaskParameters<double, 3> task;
+    task.start = {TaskFrame<double, 3>::at({0.8, 0.3, 1.1}),
+                  TaskFrame<double, 3>::at({0.8, -0.3, 1.1})};
+    task.end = {TaskFrame<double, 3>::at({0.7, 0.1, 1.2}),
+                TaskFrame<double, 3>::at({0.7, -0.1, 1.2})};
+    EXPECT_EQ(resolve_frames(task, Arm::Left, model->of(Arm::Left), frames), Status::Ok);
+  }
+
+  [[nodiscard]] Status bind(Planner& planner, std::size_t horizon) const {
+    return planner.bind_model(model->of(Arm::Left), {frames.data(), model->of(Arm::Left).frames},
+                              model->timing, model->tracking, horizon, 0.001);
+  }
+};
+
+// The background factorisation, sliced over the cycles of each grid step and swapped in when
+// the phase gets there, gives exactly the controls of a planner that factorises the window
+// from scratch in that cycle.
+TEST(HorizonPlanner, BackgroundFactorisationEqualsFactorisingFromScratch) {
+  const PlannerSetup setup;
+  for (const std::size_t horizon : {2U, 25U, 100U}) {
+    SCOPED_TRACE(horizon);
+    auto running = std::make_unique<Planner>();
+    auto fresh = std::make_unique<Planner>();
+    ASSERT_EQ(setup.bind(*running, horizon), Status::Ok);
+    ASSERT_EQ(setup.bind(*fresh, horizon), Status::Ok);
+    ASSERT_EQ(running->prime(0.0), Status::Ok);
+    State x = State::Zero();
+    x.head<3>() = Vec<double, 3>(0.8, 0.3, 1.1);
+    const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.0, -0.02).finished();
+    int swaps = 0;
+    const int cycles = static_cast<int>(setup.model->timing.duration / 0.001);
+    for (int i = 0; i < cycles; i += 7) {  // every 7th cycle of the task
+      const double t = 0.001 * i;
+      Vec<double, 3> a;
+      Vec<double, 3> b;
+      State reference_a;
+      State reference_b;
+      bool refreshed = false;
+      bool unused = false;
+      ASSERT_EQ(running->plan(t, x, relative, a, reference_a, refreshed), Status::Ok);
+      ASSERT_EQ(fresh->prime(t), Status::Ok);
+      ASSERT_EQ(fresh->plan(t, x, relative, b, reference_b, unused), Status::Ok);
+      EXPECT_LT((a - b).norm(), 1e-9 * (1 + b.norm())) << "t " << t;
+      EXPECT_EQ(reference_a, reference_b);
+      swaps += refreshed ? 1 : 0;
+      x.head<3>() += 0.007 * x.tail<3>();
+    }
+    EXPECT_GT(swaps, 10);
+  }
+}
+
+// Run cycle by cycle through a whole task, the sliced background work is always ready when the
+// phase reaches the next grid step: no window is ever factorised all at once in a cycle.
+TEST(HorizonPlanner, BackgroundWorkIsAlwaysReadyInTime) {
+  const PlannerSetup setup;
+  for (const std::size_t horizon : {2U, 50U, 100U}) {
+    auto planner = std::make_unique<Planner>();
+    ASSERT_EQ(setup.bind(*planner, horizon), Status::Ok);
+    ASSERT_EQ(planner->prime(0.0), Status::Ok);
+    State x = State::Zero();
+    x.head<3>() = Vec<double, 3>(0.8, 0.3, 1.1);
+    int swaps = 0;
+    const int cycles = static_cast<int>(setup.model->timing.duration / 0.001);
+    for (int i = 0; i < cycles + 500; ++i) {
+      Vec<double, 3> a;
+      State reference;
+      bool refreshed = false;
+      ASSERT_EQ(planner->plan(0.001 * i, x, State::Zero(), a, reference, refreshed), Status::Ok);
+      swaps += refreshed ? 1 : 0;
+    }
+    EXPECT_EQ(planner->whole_factorizations(), 1U) << "horizon " << horizon;  // prime() only
+    EXPECT_NEAR(swaps, setup.model->timing.phase_samples - 1, 1) << "horizon " << horizon;
+  }
+}
+
+TEST(HorizonPlanner, RefusesHorizonsBeyondItsCapacityAndUnboundUse) {
+  const PlannerSetup setup;
+  auto planner = std::make_unique<Planner>();
+  EXPECT_EQ(setup.bind(*planner, 101), Status::CapacityExceeded);
+  EXPECT_EQ(setup.bind(*planner, 1), Status::CapacityExceeded);
+  Vec<double, 3> a;
+  State reference;
+  bool refreshed = false;
+  EXPECT_EQ(planner->plan(0.0, State::Zero(), State::Zero(), a, reference, refreshed),
+            Status::InvalidArgument);
+  ASSERT_EQ(setup.bind(*planner, 10), Status::Ok);
+  State nan = State::Zero();
+  nan[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(planner->plan(0.0, nan, State::Zero(), a, reference, refreshed), Status::NonFinite);
+  EXPECT_EQ(planner->plan(0.0, State::Zero(), nan, a, reference, refreshed), Status::NonFinite);
+}
+
+}  // namespace
+}  // namespace birp::runtime
