@@ -1,7 +1,4 @@
 #include <chrono>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <runtime/curi_controller.hpp>
 #include <vector>
@@ -9,18 +6,10 @@
 #include <benchmark/benchmark.h>
 
 #include "allocation_counter.hpp"
+#include "file_bytes.hpp"
 
 namespace birp::runtime {
 namespace {
-
-std::vector<std::byte> golden_blob() {
-  std::ifstream in(std::string(BIRP_GOLDEN_DIR) + "/model_v1_d3.birp", std::ios::binary);
-  const std::vector<char> chars((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
-  std::vector<std::byte> out(chars.size());
-  std::memcpy(out.data(), chars.data(), chars.size());
-  return out;
-}
 
 // One controller cycle of the CURI default instantiation (K <= 8, P <= 4, double), with the
 // golden model (left arm: 2 components, 3 frames; right arm: 3 components, 2 frames), horizon N
@@ -48,7 +37,7 @@ void RuntimeCycle(benchmark::State& state, ControlMode mode, bool full) {
   }
   task.objects[1] = TaskFrame<double, 3>::at({0.7, 0.0, 1.0});
   task.object_count = 2;
-  const auto blob = golden_blob();
+  const auto blob = birp::testing::golden_model_blob();
   if (!is_ok(controller->configure(blob, task, config, chains).status) ||
       !is_ok(controller->start(input))) {
     state.SkipWithError("configure/start failed");

@@ -1,7 +1,4 @@
-#include <cstring>
-#include <fstream>
 #include <functional>
-#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -11,6 +8,7 @@
 #include <birp/crc32.hpp>
 #include <birp/model_blob_reader.hpp>
 
+#include "../../support/file_bytes.hpp"
 #include "../../support/model_json.hpp"
 
 namespace birp {
@@ -20,13 +18,7 @@ using Bytes = std::vector<std::byte>;
 using Model3 = BimanualModel<double, 3, 8, 4>;
 
 Bytes read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ADD_FAILURE() << "cannot open " << path;
-  const std::vector<char> chars((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
-  Bytes out(chars.size());
-  std::memcpy(out.data(), chars.data(), chars.size());
-  return out;
+  return testing::read_file_bytes(path);
 }
 
 std::string golden(const std::string& name) {

@@ -1,8 +1,5 @@
 #include <array>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -22,6 +19,7 @@
 #include <birp/task_parameters.hpp>
 
 #include "../../support/allocation_counter.hpp"
+#include "../../support/file_bytes.hpp"
 #include "../../support/random_problems.hpp"
 #include "scalar_types.hpp"
 
@@ -190,11 +188,7 @@ TYPED_TEST(NoAllocation, KinematicsAndInverseKinematics) {
 // the runtime does at task start and in every cycle.
 TYPED_TEST(NoAllocation, BlobReadingBindingAndReferences) {
   using S = TypeParam;
-  std::ifstream in(std::string(BIRP_GOLDEN_DIR) + "/model_v1_d3.birp", std::ios::binary);
-  const std::vector<char> chars((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
-  std::vector<std::byte> blob(chars.size());
-  std::memcpy(blob.data(), chars.data(), chars.size());
+  const std::vector<std::byte> blob = testing::golden_model_blob();
   std::vector<std::byte> corrupt = blob;
   corrupt[200] ^= std::byte{0x40};
   auto model = std::make_unique<BimanualModel<S, 3, 8, 4>>();

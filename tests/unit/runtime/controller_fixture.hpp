@@ -1,8 +1,5 @@
 #pragma once
 
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <runtime/curi_controller.hpp>
 #include <string>
@@ -10,20 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/file_bytes.hpp"
+
 namespace birp::runtime::testing {
 
-inline std::vector<std::byte> read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ADD_FAILURE() << "cannot open " << path;
-  const std::vector<char> chars((std::istreambuf_iterator<char>(in)),
-                                std::istreambuf_iterator<char>());
-  std::vector<std::byte> out(chars.size());
-  std::memcpy(out.data(), chars.data(), chars.size());
-  return out;
-}
-
 inline std::vector<std::byte> golden_blob() {
-  return read_bytes(std::string(BIRP_GOLDEN_DIR) + "/model_v1_d3.birp");
+  return birp::testing::golden_model_blob();
 }
 
 // A CURI controller on the golden model (left arm: start, end and relative frames; right arm:
