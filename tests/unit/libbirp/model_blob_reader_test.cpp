@@ -189,7 +189,8 @@ TEST(ModelBlobReader, RefusesEveryFieldClassWithItsReason) {
          put_u32(b, blob::kTotalSizeOffset, static_cast<std::uint32_t>(b.size()));
        },
        Status::SizeMismatch, "end of sections"},
-      {"truncated", [](Bytes& b) { b.resize(b.size() - 10); }, Status::SizeMismatch, "total size"},
+      {"truncated", [](Bytes& b) { b.erase(b.end() - 10, b.end()); }, Status::SizeMismatch,
+       "total size"},
       {"empty", [](Bytes& b) { b.clear(); }, Status::SizeMismatch, "header"},
   };
   for (const Corruption& c : corruptions) {

@@ -188,10 +188,10 @@ TEST(CoordinatedTracking, StackedCostEqualsTheSumOfTheThreeCosts) {
   const Vec<double, N> ml = testing::random_matrix<double, N, 1>(rng);
   const Vec<double, N> mr = testing::random_matrix<double, N, 1>(rng);
   const Vec<double, N> mc = testing::random_matrix<double, N, 1>(rng);
-  constexpr double sigma = 7.5;
+  constexpr double kSigma = 7.5;
   Mat<double, 2 * N, 2 * N> qx;
   Vec<double, 2 * N> infox;
-  ASSERT_EQ((coordinated_tracking_target<double, N>(ql, ql * ml, qr, qr * mr, qc, qc * mc, sigma,
+  ASSERT_EQ((coordinated_tracking_target<double, N>(ql, ql * ml, qr, qr * mr, qc, qc * mc, kSigma,
                                                     qx, infox)),
             Status::Ok);
   for (int trial = 0; trial < 10; ++trial) {
@@ -199,13 +199,13 @@ TEST(CoordinatedTracking, StackedCostEqualsTheSumOfTheThreeCosts) {
     const Vec<double, N> xl = x.head<N>();
     const Vec<double, N> xr = x.tail<N>();
     const double direct = (ml - xl).dot(ql * (ml - xl)) + (mr - xr).dot(qr * (mr - xr)) +
-                          sigma * (mc - (xl - xr)).dot(qc * (mc - (xl - xr)));
+                          kSigma * (mc - (xl - xr)).dot(qc * (mc - (xl - xr)));
     // x^T Q x - 2 x^T q + constant: compare differences between two states (constant cancels).
     const Vec<double, 2 * N> y = testing::random_matrix<double, 2 * N, 1>(rng);
     const Vec<double, N> yl = y.head<N>();
     const Vec<double, N> yr = y.tail<N>();
     const double direct_y = (ml - yl).dot(ql * (ml - yl)) + (mr - yr).dot(qr * (mr - yr)) +
-                            sigma * (mc - (yl - yr)).dot(qc * (mc - (yl - yr)));
+                            kSigma * (mc - (yl - yr)).dot(qc * (mc - (yl - yr)));
     const double stacked = x.dot(qx * x) - 2 * x.dot(infox);
     const double stacked_y = y.dot(qx * y) - 2 * y.dot(infox);
     EXPECT_NEAR(direct - direct_y, stacked - stacked_y, 1e-9 * (1 + std::abs(direct)));
