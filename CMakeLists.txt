@@ -26,6 +26,9 @@ include(BirpSanitizers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(libbirp)
+if(BIRP_HOSTED)
+  add_subdirectory(drivers)
+endif()
 
 if(BIRP_BUILD_TESTS)
   enable_testing()
