@@ -18,8 +18,8 @@ ArmConfig curi_arm_config() {
 BusLoadConfig bus_load_config(const ArmConfig& config) {
   BusLoadConfig load;
   load.joints = config.joint_count;
-  load.cycle_rate_hz = config.cycle_period_ns > 0 ? 1e9 / static_cast<double>(config.cycle_period_ns)
-                                                  : 0.0;
+  load.cycle_rate_hz =
+      config.cycle_period_ns > 0 ? 1e9 / static_cast<double>(config.cycle_period_ns) : 0.0;
   load.nominal_bitrate = config.nominal_bitrate;
   load.data_bitrate = config.data_bitrate;
   load.format = config.format;

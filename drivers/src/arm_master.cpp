@@ -14,25 +14,37 @@ constexpr std::size_t kMaxFramesPerStep = 256;
 
 const char* to_string(ArmPhase phase) {
   switch (phase) {
-    case ArmPhase::Idle: return "idle";
-    case ArmPhase::BringingUp: return "bringing up";
-    case ArmPhase::BringUpFailed: return "bring-up failed";
-    case ArmPhase::Ready: return "ready";
-    case ArmPhase::Enabling: return "enabling";
-    case ArmPhase::OperationEnabled: return "operation enabled";
-    case ArmPhase::Disabling: return "disabling";
-    case ArmPhase::QuickStopping: return "quick stopping";
-    case ArmPhase::QuickStopped: return "quick stopped";
-    case ArmPhase::Faulted: return "faulted";
-    case ArmPhase::Off: return "off";
+    case ArmPhase::Idle:
+      return "idle";
+    case ArmPhase::BringingUp:
+      return "bringing up";
+    case ArmPhase::BringUpFailed:
+      return "bring-up failed";
+    case ArmPhase::Ready:
+      return "ready";
+    case ArmPhase::Enabling:
+      return "enabling";
+    case ArmPhase::OperationEnabled:
+      return "operation enabled";
+    case ArmPhase::Disabling:
+      return "disabling";
+    case ArmPhase::QuickStopping:
+      return "quick stopping";
+    case ArmPhase::QuickStopped:
+      return "quick stopped";
+    case ArmPhase::Faulted:
+      return "faulted";
+    case ArmPhase::Off:
+      return "off";
   }
   return "unknown";
 }
 
 Status ArmMaster::check(const ArmConfig& config, BusLoad& load) {
   if (config.joint_count == 0 || config.joint_count > kMaxJoints || config.cycle_period_ns <= 0 ||
-      config.heartbeat_period_ms == 0 || config.heartbeat_timeout_ms <= config.heartbeat_period_ms ||
-      config.sdo_timeout_ns <= 0 || config.boot_timeout_ns <= 0 || config.feedback_miss_limit == 0) {
+      config.heartbeat_period_ms == 0 ||
+      config.heartbeat_timeout_ms <= config.heartbeat_period_ms || config.sdo_timeout_ns <= 0 ||
+      config.boot_timeout_ns <= 0 || config.feedback_miss_limit == 0) {
     return Status::InvalidArgument;
   }
   std::array<bool, 128> used{};
@@ -93,8 +105,8 @@ void ArmMaster::dispatch(const CanFrame& frame, std::int64_t now_ns) {
   // Our drives' frames: EMCY, TPDO1, SDO response, heartbeat; the node ID is the low 7 bits.
   const std::uint32_t function = frame.id & 0x780U;
   const std::uint32_t node = frame.id & 0x7FU;
-  const bool ours_by_function = function == 0x080U || function == 0x180U || function == 0x580U ||
-                                function == 0x700U;
+  const bool ours_by_function =
+      function == 0x080U || function == 0x180U || function == 0x580U || function == 0x700U;
   const bool classic_ok = config_.format == FrameFormat::Fd || !frame.fd;
   if (frame.extended || !classic_ok || !ours_by_function || joint_of_node_[node] < 0) {
     ++counters_.foreign;
@@ -133,7 +145,8 @@ Status ArmMaster::step(std::int64_t now_ns) {
   }
   tx_failed_ = false;
   drain(now_ns);
-  for (std::size_t i = 0; i < config_.joint_count; ++i) drives_[i].poll(now_ns, bus_);
+  for (std::size_t i = 0; i < config_.joint_count; ++i)
+    drives_[i].poll(now_ns, bus_);
   collect_faults(now_ns);
   if (phase_ == ArmPhase::BringingUp) {
     if (fault_.kind != FaultKind::None) {
@@ -148,7 +161,8 @@ Status ArmMaster::step(std::int64_t now_ns) {
         return Status::TxBufferFull;  // the start is repeated next cycle
       }
     }
-    for (std::size_t i = 0; i < config_.joint_count; ++i) drives_[i].mark_started();
+    for (std::size_t i = 0; i < config_.joint_count; ++i)
+      drives_[i].mark_started();
     phase_ = ArmPhase::Ready;
   }
   return run_cycle(now_ns);
@@ -199,13 +213,14 @@ void ArmMaster::update_phase() {
   switch (goal_) {
     case State::OperationEnabled:
       phase_ = all_in(State::OperationEnabled, State::OperationEnabled) ? ArmPhase::OperationEnabled
-                                                                       : ArmPhase::Enabling;
+                                                                        : ArmPhase::Enabling;
       return;
     case State::QuickStopActive:
       phase_ = all_in(State::QuickStopActive, State::SwitchOnDisabled) ? ArmPhase::QuickStopped
                                                                        : ArmPhase::QuickStopping;
       return;
-    default: break;
+    default:
+      break;
   }
   if (!all_in(State::SwitchOnDisabled, State::SwitchOnDisabled)) {
     phase_ = ArmPhase::Disabling;
@@ -227,8 +242,10 @@ bool ArmMaster::in_operation() const {
     case ArmPhase::OperationEnabled:
     case ArmPhase::Disabling:
     case ArmPhase::QuickStopping:
-    case ArmPhase::QuickStopped: return true;
-    default: return false;
+    case ArmPhase::QuickStopped:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -241,7 +258,8 @@ Status ArmMaster::set_targets(std::span<const double> positions) {
       return Status::InvalidArgument;
     }
   }
-  for (std::size_t i = 0; i < config_.joint_count; ++i) drives_[i].set_target_counts(counts[i]);
+  for (std::size_t i = 0; i < config_.joint_count; ++i)
+    drives_[i].set_target_counts(counts[i]);
   return Status::Ok;
 }
 

@@ -1,13 +1,12 @@
+#include <array>
+#include <cstring>
+#include <drivers/bcm_sync_producer.hpp>
+#include <drivers/nmt.hpp>
 #include <linux/can.h>
 #include <linux/can/bcm.h>
 #include <net/if.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <array>
-#include <cstring>
-#include <drivers/bcm_sync_producer.hpp>
-#include <drivers/nmt.hpp>
 
 namespace birp::drivers {
 namespace {

@@ -54,7 +54,8 @@ FrameBits frame_bits(FrameFormat format, bool bit_rate_switch, std::size_t paylo
 }
 
 Status compute_bus_load(const BusLoadConfig& config, BusLoad& load) {
-  const std::size_t max_payload = config.format == FrameFormat::Fd ? kFdMaxLength : kClassicMaxLength;
+  const std::size_t max_payload =
+      config.format == FrameFormat::Fd ? kFdMaxLength : kClassicMaxLength;
   if (!(config.cycle_rate_hz > 0.0) || config.nominal_bitrate == 0 || config.joints == 0 ||
       config.rpdo_bytes > max_payload || config.tpdo_bytes > max_payload ||
       !(config.heartbeat_period_s > 0.0) || !(config.max_load > 0.0)) {
@@ -72,9 +73,9 @@ Status compute_bus_load(const BusLoadConfig& config, BusLoad& load) {
   const FrameBits heartbeat = frame_bits(FrameFormat::Classic, false, 1);
   const double joints = static_cast<double>(config.joints);
   for (bool worst : {false, true}) {
-    const double cycle = joints * (frame_time(rpdo, worst, nominal, data) +
-                                   frame_time(tpdo, worst, nominal, data)) +
-                         frame_time(sync, worst, nominal, data);
+    const double cycle =
+        joints * (frame_time(rpdo, worst, nominal, data) + frame_time(tpdo, worst, nominal, data)) +
+        frame_time(sync, worst, nominal, data);
     const double heartbeats = joints * frame_time(heartbeat, worst, nominal, data);
     const double fraction = cycle * config.cycle_rate_hz + heartbeats / config.heartbeat_period_s;
     (worst ? load.cycle_time_max_s : load.cycle_time_min_s) = cycle;

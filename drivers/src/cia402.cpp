@@ -29,22 +29,22 @@ struct Transition {
   State to;
 };
 constexpr std::array<Transition, 16> kTransitions{{
-    {State::SwitchOnDisabled, Command::Shutdown, State::ReadyToSwitchOn},          // 2
-    {State::ReadyToSwitchOn, Command::SwitchOn, State::SwitchedOn},                // 3
-    {State::ReadyToSwitchOn, Command::EnableOperation, State::OperationEnabled},   // 3 + 4
-    {State::ReadyToSwitchOn, Command::DisableVoltage, State::SwitchOnDisabled},    // 7
-    {State::ReadyToSwitchOn, Command::QuickStop, State::SwitchOnDisabled},         // 7
-    {State::SwitchedOn, Command::EnableOperation, State::OperationEnabled},        // 4
-    {State::SwitchedOn, Command::Shutdown, State::ReadyToSwitchOn},                // 6
-    {State::SwitchedOn, Command::DisableVoltage, State::SwitchOnDisabled},         // 10
-    {State::SwitchedOn, Command::QuickStop, State::SwitchOnDisabled},              // 10
-    {State::OperationEnabled, Command::SwitchOn, State::SwitchedOn},  // 5: disable operation
-    {State::OperationEnabled, Command::Shutdown, State::ReadyToSwitchOn},          // 8
-    {State::OperationEnabled, Command::DisableVoltage, State::SwitchOnDisabled},   // 9
-    {State::OperationEnabled, Command::QuickStop, State::QuickStopActive},         // 11
-    {State::QuickStopActive, Command::DisableVoltage, State::SwitchOnDisabled},    // 12
-    {State::QuickStopActive, Command::EnableOperation, State::OperationEnabled},   // 16
-    {State::Fault, Command::FaultReset, State::SwitchOnDisabled},                  // 15
+    {State::SwitchOnDisabled, Command::Shutdown, State::ReadyToSwitchOn},         // 2
+    {State::ReadyToSwitchOn, Command::SwitchOn, State::SwitchedOn},               // 3
+    {State::ReadyToSwitchOn, Command::EnableOperation, State::OperationEnabled},  // 3 + 4
+    {State::ReadyToSwitchOn, Command::DisableVoltage, State::SwitchOnDisabled},   // 7
+    {State::ReadyToSwitchOn, Command::QuickStop, State::SwitchOnDisabled},        // 7
+    {State::SwitchedOn, Command::EnableOperation, State::OperationEnabled},       // 4
+    {State::SwitchedOn, Command::Shutdown, State::ReadyToSwitchOn},               // 6
+    {State::SwitchedOn, Command::DisableVoltage, State::SwitchOnDisabled},        // 10
+    {State::SwitchedOn, Command::QuickStop, State::SwitchOnDisabled},             // 10
+    {State::OperationEnabled, Command::SwitchOn, State::SwitchedOn},       // 5: disable operation
+    {State::OperationEnabled, Command::Shutdown, State::ReadyToSwitchOn},  // 8
+    {State::OperationEnabled, Command::DisableVoltage, State::SwitchOnDisabled},  // 9
+    {State::OperationEnabled, Command::QuickStop, State::QuickStopActive},        // 11
+    {State::QuickStopActive, Command::DisableVoltage, State::SwitchOnDisabled},   // 12
+    {State::QuickStopActive, Command::EnableOperation, State::OperationEnabled},  // 16
+    {State::Fault, Command::FaultReset, State::SwitchOnDisabled},                 // 15
 }};
 
 // Master side: (state, goal) -> command. Missing pairs mean "hold": DisableVoltage.
@@ -90,13 +90,20 @@ std::uint16_t statusword_bits(State state) {
 
 std::uint16_t encode_command(Command command) {
   switch (command) {
-    case Command::Shutdown: return 0x0006;
-    case Command::SwitchOn: return 0x0007;
-    case Command::DisableOperation: return 0x0007;
-    case Command::EnableOperation: return 0x000F;
-    case Command::DisableVoltage: return 0x0000;
-    case Command::QuickStop: return 0x0002;
-    case Command::FaultReset: return 0x0080;
+    case Command::Shutdown:
+      return 0x0006;
+    case Command::SwitchOn:
+      return 0x0007;
+    case Command::DisableOperation:
+      return 0x0007;
+    case Command::EnableOperation:
+      return 0x000F;
+    case Command::DisableVoltage:
+      return 0x0000;
+    case Command::QuickStop:
+      return 0x0002;
+    case Command::FaultReset:
+      return 0x0080;
   }
   return 0x0000;
 }
@@ -107,9 +114,9 @@ Command decode_controlword(std::uint16_t controlword, std::uint16_t previous_con
   }
   if ((controlword & 0x0002U) == 0) return Command::DisableVoltage;  // xxxx xx0x
   if ((controlword & 0x0004U) == 0) return Command::QuickStop;       // xxxx x01x
-  if ((controlword & 0x0001U) == 0) return Command::Shutdown;         // xxxx x110
-  if ((controlword & 0x0008U) == 0) return Command::SwitchOn;         // xxxx 0111
-  return Command::EnableOperation;                                    // xxxx 1111
+  if ((controlword & 0x0001U) == 0) return Command::Shutdown;        // xxxx x110
+  if ((controlword & 0x0008U) == 0) return Command::SwitchOn;        // xxxx 0111
+  return Command::EnableOperation;                                   // xxxx 1111
 }
 
 State device_transition(State state, Command command) {
@@ -128,14 +135,22 @@ Command command_toward(State state, State goal) {
 
 const char* to_string(State state) {
   switch (state) {
-    case State::NotReadyToSwitchOn: return "not ready to switch on";
-    case State::SwitchOnDisabled: return "switch on disabled";
-    case State::ReadyToSwitchOn: return "ready to switch on";
-    case State::SwitchedOn: return "switched on";
-    case State::OperationEnabled: return "operation enabled";
-    case State::QuickStopActive: return "quick stop active";
-    case State::FaultReactionActive: return "fault reaction active";
-    case State::Fault: return "fault";
+    case State::NotReadyToSwitchOn:
+      return "not ready to switch on";
+    case State::SwitchOnDisabled:
+      return "switch on disabled";
+    case State::ReadyToSwitchOn:
+      return "ready to switch on";
+    case State::SwitchedOn:
+      return "switched on";
+    case State::OperationEnabled:
+      return "operation enabled";
+    case State::QuickStopActive:
+      return "quick stop active";
+    case State::FaultReactionActive:
+      return "fault reaction active";
+    case State::Fault:
+      return "fault";
   }
   return "unknown";
 }

@@ -36,19 +36,32 @@ Status interpolation_period(std::int64_t period_ns, std::uint8_t& value, std::in
 
 const char* to_string(FaultKind kind) {
   switch (kind) {
-    case FaultKind::None: return "none";
-    case FaultKind::BootTimeout: return "no boot-up message";
-    case FaultKind::SdoTimeout: return "SDO timeout";
-    case FaultKind::SdoAborted: return "SDO aborted";
-    case FaultKind::SdoProtocol: return "SDO protocol error";
-    case FaultKind::WrongDeviceType: return "not a CiA 402 drive";
-    case FaultKind::ModeNotConfirmed: return "cyclic synchronous position not confirmed";
-    case FaultKind::HeartbeatLost: return "heartbeat lost";
-    case FaultKind::LeftOperational: return "left NMT operational";
-    case FaultKind::Emergency: return "emergency";
-    case FaultKind::FaultState: return "fault state";
-    case FaultKind::FeedbackLost: return "feedback lost";
-    case FaultKind::BusOff: return "bus-off";
+    case FaultKind::None:
+      return "none";
+    case FaultKind::BootTimeout:
+      return "no boot-up message";
+    case FaultKind::SdoTimeout:
+      return "SDO timeout";
+    case FaultKind::SdoAborted:
+      return "SDO aborted";
+    case FaultKind::SdoProtocol:
+      return "SDO protocol error";
+    case FaultKind::WrongDeviceType:
+      return "not a CiA 402 drive";
+    case FaultKind::ModeNotConfirmed:
+      return "cyclic synchronous position not confirmed";
+    case FaultKind::HeartbeatLost:
+      return "heartbeat lost";
+    case FaultKind::LeftOperational:
+      return "left NMT operational";
+    case FaultKind::Emergency:
+      return "emergency";
+    case FaultKind::FaultState:
+      return "fault state";
+    case FaultKind::FeedbackLost:
+      return "feedback lost";
+    case FaultKind::BusOff:
+      return "bus-off";
   }
   return "unknown";
 }
@@ -197,8 +210,11 @@ void CiA402Drive::poll(std::int64_t now_ns, CanBus& bus) {
         status_.phase = DrivePhase::Failed;
       }
       break;
-    case DrivePhase::Configuring: run_script(now_ns, bus); break;
-    default: break;
+    case DrivePhase::Configuring:
+      run_script(now_ns, bus);
+      break;
+    default:
+      break;
   }
   if (heartbeat_monitored_ &&
       now_ns - status_.last_heartbeat_ns > std::int64_t{heartbeat_timeout_ms_} * 1'000'000) {
@@ -221,8 +237,11 @@ void CiA402Drive::run_script(std::int64_t now_ns, CanBus& bus) {
       if (!is_ok(sdo_.start(request, now_ns, sdo_timeout_ns_, bus))) sdo_.acknowledge();
       break;
     }
-    case SdoTransferState::Pending: break;
-    case SdoTransferState::Done: finish_step(now_ns); break;
+    case SdoTransferState::Pending:
+      break;
+    case SdoTransferState::Done:
+      finish_step(now_ns);
+      break;
     case SdoTransferState::Failed:
       status_.sdo_abort_code = sdo_.abort_code();
       status_.sdo_index = sdo_.request().index;
@@ -292,7 +311,8 @@ void CiA402Drive::reset_fault() {
 Status CiA402Drive::send_rpdo(CanBus& bus, cia402::State goal) {
   std::uint16_t controlword = cia402::encode_command(cia402::command_toward(status_.state, goal));
   if (reset_pulse_ > 0) {
-    controlword = reset_pulse_ == 2 ? std::uint16_t{0} : cia402::encode_command(cia402::Command::FaultReset);
+    controlword =
+        reset_pulse_ == 2 ? std::uint16_t{0} : cia402::encode_command(cia402::Command::FaultReset);
     --reset_pulse_;
   }
   if (goal != cia402::State::OperationEnabled || status_.state != cia402::State::OperationEnabled) {

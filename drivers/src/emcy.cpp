@@ -10,7 +10,8 @@ CanFrame encode_emcy(std::uint8_t node, const Emcy& emcy) {
   frame.length = 8;
   put_le<std::uint16_t>(frame.data, 0, emcy.code);
   frame.data[2] = emcy.error_register;
-  for (std::size_t i = 0; i < emcy.vendor.size(); ++i) frame.data[3 + i] = emcy.vendor[i];
+  for (std::size_t i = 0; i < emcy.vendor.size(); ++i)
+    frame.data[3 + i] = emcy.vendor[i];
   return frame;
 }
 
@@ -21,7 +22,8 @@ Status decode_emcy(const CanFrame& frame, std::uint8_t& node, Emcy& emcy) {
   node = static_cast<std::uint8_t>(frame.id - base);
   emcy.code = get_le<std::uint16_t>(frame.data, 0);
   emcy.error_register = frame.data[2];
-  for (std::size_t i = 0; i < emcy.vendor.size(); ++i) emcy.vendor[i] = frame.data[3 + i];
+  for (std::size_t i = 0; i < emcy.vendor.size(); ++i)
+    emcy.vendor[i] = frame.data[3 + i];
   return Status::Ok;
 }
 

@@ -10,7 +10,7 @@ Status validate(const JointScaling& scaling) {
                         scaling.gear_ratio > 0.0;
   const bool direction = scaling.direction == 1 || scaling.direction == -1;
   return positive && direction && std::isfinite(scaling.offset) ? Status::Ok
-                                                                 : Status::InvalidArgument;
+                                                                : Status::InvalidArgument;
 }
 
 double counts_per_joint_radian(const JointScaling& scaling) {
@@ -28,9 +28,8 @@ Status to_counts(const JointScaling& scaling, double angle, std::int32_t& counts
 }
 
 double to_radians(const JointScaling& scaling, std::int32_t counts) {
-  return scaling.offset + static_cast<double>(counts) /
-                              (static_cast<double>(scaling.direction) *
-                               counts_per_joint_radian(scaling));
+  return scaling.offset + static_cast<double>(counts) / (static_cast<double>(scaling.direction) *
+                                                         counts_per_joint_radian(scaling));
 }
 
 }  // namespace birp::drivers

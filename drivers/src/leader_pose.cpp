@@ -31,7 +31,8 @@ bool canonical_quaternion(const std::array<double, 4>& q, std::array<double, 4>&
   const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (!(std::abs(norm - 1.0) <= kNormTolerance)) return false;
   const double sign = q[3] < 0.0 ? -1.0 : 1.0;
-  for (std::size_t i = 0; i < 4; ++i) out[i] = sign * q[i] / norm;
+  for (std::size_t i = 0; i < 4; ++i)
+    out[i] = sign * q[i] / norm;
   return true;
 }
 
@@ -60,7 +61,8 @@ Status encode_leader_pose(const LeaderPoseMessage& message, std::uint32_t base_i
     frame.data[1] = static_cast<std::uint8_t>(message.sequence & 0xFFU);
   }
   for (std::size_t i = 0; i < 3; ++i) {
-    put_le<std::int16_t>(frames[0].data, 2 + 2 * i, quantize(message.pose.position[i], kPositionUnit));
+    put_le<std::int16_t>(frames[0].data, 2 + 2 * i,
+                         quantize(message.pose.position[i], kPositionUnit));
     put_le<std::int16_t>(frames[1].data, 2 + 2 * i, quantize(q[i], kQuaternionUnit));
   }
   const std::uint64_t stamp = message.timestamp_us & kTimestampMask48;
@@ -146,8 +148,7 @@ Status decode_leader_pose_fd(const CanFrame& frame, std::uint32_t base_id,
   decoded.sequence = get_le<std::uint32_t>(frame.data, 4);
   decoded.timestamp_us = get_le<std::uint64_t>(frame.data, 8);
   for (std::size_t i = 0; i < 3; ++i) {
-    decoded.pose.position[i] =
-        std::bit_cast<float>(get_le<std::uint32_t>(frame.data, 16 + 4 * i));
+    decoded.pose.position[i] = std::bit_cast<float>(get_le<std::uint32_t>(frame.data, 16 + 4 * i));
   }
   std::array<double, 4> q{};
   for (std::size_t i = 0; i < 4; ++i) {

@@ -33,11 +33,18 @@ Status LeaderPoseReceiver::accept(const CanFrame& frame, std::int64_t now_ns) {
   partial_sequence_ = fragment.sequence;
   partial_.sequence = fragment.sequence;
   switch (fragment.part) {
-    case LeaderPosePart::Position: partial_.pose.position = fragment.position; break;
-    case LeaderPosePart::Orientation: partial_.pose.orientation = fragment.orientation; break;
-    case LeaderPosePart::Timestamp: partial_.timestamp_us = fragment.timestamp_us; break;
+    case LeaderPosePart::Position:
+      partial_.pose.position = fragment.position;
+      break;
+    case LeaderPosePart::Orientation:
+      partial_.pose.orientation = fragment.orientation;
+      break;
+    case LeaderPosePart::Timestamp:
+      partial_.timestamp_us = fragment.timestamp_us;
+      break;
   }
-  partial_parts_ = static_cast<std::uint8_t>(partial_parts_ | (1U << static_cast<unsigned>(fragment.part)));
+  partial_parts_ =
+      static_cast<std::uint8_t>(partial_parts_ | (1U << static_cast<unsigned>(fragment.part)));
   if (partial_parts_ == kAllParts) {
     partial_parts_ = 0;
     take(partial_, 8, now_ns);

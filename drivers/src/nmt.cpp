@@ -26,7 +26,8 @@ Status decode_nmt_command(const CanFrame& frame, NmtCommand& command, std::uint8
       command = static_cast<NmtCommand>(frame.data[0]);
       node = frame.data[1];
       return Status::Ok;
-    default: return Status::Malformed;
+    default:
+      return Status::Malformed;
   }
 }
 
@@ -50,7 +51,8 @@ Status decode_heartbeat(const CanFrame& frame, std::uint8_t& node, NmtState& sta
       node = static_cast<std::uint8_t>(frame.id - base);
       state = static_cast<NmtState>(frame.data[0] & 0x7FU);
       return Status::Ok;
-    default: return Status::Malformed;
+    default:
+      return Status::Malformed;
   }
 }
 

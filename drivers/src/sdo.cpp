@@ -53,7 +53,8 @@ CanFrame encode_sdo_request(std::uint8_t node, const SdoRequest& request) {
                        request.subindex, request.value);
     case SdoKind::Upload:
       return sdo_frame(id, kInitiateUploadRequest << 5U, request.index, request.subindex, 0);
-    case SdoKind::Abort: break;
+    case SdoKind::Abort:
+      break;
   }
   return sdo_frame(id, kAbort << 5U, request.index, request.subindex, request.abort_code);
 }
@@ -74,7 +75,8 @@ Status decode_sdo_request(const CanFrame& frame, SdoRequest& request) {
       request.kind = SdoKind::Abort;
       request.abort_code = get_le<std::uint32_t>(frame.data, 4);
       return Status::Ok;
-    default: return Status::Malformed;
+    default:
+      return Status::Malformed;
   }
 }
 
@@ -86,7 +88,8 @@ CanFrame encode_sdo_response(std::uint8_t node, const SdoResponse& response) {
     case SdoKind::Upload:
       return sdo_frame(id, expedited(kInitiateUploadResponse, response.size), response.index,
                        response.subindex, response.value);
-    case SdoKind::Abort: break;
+    case SdoKind::Abort:
+      break;
   }
   return sdo_frame(id, kAbort << 5U, response.index, response.subindex, response.abort_code);
 }
@@ -106,7 +109,8 @@ Status decode_sdo_response(const CanFrame& frame, SdoResponse& response) {
       response.kind = SdoKind::Abort;
       response.abort_code = get_le<std::uint32_t>(frame.data, 4);
       return Status::Ok;
-    default: return Status::Malformed;
+    default:
+      return Status::Malformed;
   }
 }
 

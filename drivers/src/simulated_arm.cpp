@@ -29,11 +29,13 @@ Status SimulatedArm::power_on(const SimulatedArmConfig& config, std::int64_t now
 }
 
 void SimulatedArm::on_frame(const CanFrame& frame, std::int64_t now_ns) {
-  for (std::size_t i = 0; i < joint_count_; ++i) drives_[i].on_frame(frame, now_ns, bus_);
+  for (std::size_t i = 0; i < joint_count_; ++i)
+    drives_[i].on_frame(frame, now_ns, bus_);
 }
 
 void SimulatedArm::poll(std::int64_t now_ns) {
-  for (std::size_t i = 0; i < joint_count_; ++i) drives_[i].poll(now_ns, bus_);
+  for (std::size_t i = 0; i < joint_count_; ++i)
+    drives_[i].poll(now_ns, bus_);
 }
 
 }  // namespace birp::drivers

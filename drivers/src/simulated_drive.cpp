@@ -1,10 +1,10 @@
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <drivers/byte_order.hpp>
 #include <drivers/cob_id.hpp>
 #include <drivers/emcy.hpp>
 #include <drivers/simulated_drive.hpp>
+#include <limits>
 
 namespace birp::drivers {
 namespace {
@@ -22,28 +22,21 @@ struct Object {
 
 // The object dictionary subset (CiA 301 communication, CiA 402 CSP).
 constexpr std::array<Object, SimulatedDrive::kObjectCount> kObjects{{
-    {0x1000, 0, 4, Access::Const, Pdo::None},  // device type
+    {0x1000, 0, 4, Access::Const, Pdo::None},         // device type
     {0x1001, 0, 1, Access::ReadOnly, Pdo::Transmit},  // error register
     {0x1017, 0, 2, Access::ReadWrite, Pdo::None},     // producer heartbeat time, ms
     {0x1018, 0, 1, Access::Const, Pdo::None},         // identity
-    {0x1018, 1, 4, Access::Const, Pdo::None},
-    {0x1018, 2, 4, Access::Const, Pdo::None},
+    {0x1018, 1, 4, Access::Const, Pdo::None},        {0x1018, 2, 4, Access::Const, Pdo::None},
     {0x1400, 0, 1, Access::Const, Pdo::None},  // RPDO1 communication
-    {0x1400, 1, 4, Access::ReadWrite, Pdo::None},
-    {0x1400, 2, 1, Access::ReadWrite, Pdo::None},
+    {0x1400, 1, 4, Access::ReadWrite, Pdo::None},    {0x1400, 2, 1, Access::ReadWrite, Pdo::None},
     {0x1600, 0, 1, Access::ReadWrite, Pdo::None},  // RPDO1 mapping
-    {0x1600, 1, 4, Access::ReadWrite, Pdo::None},
-    {0x1600, 2, 4, Access::ReadWrite, Pdo::None},
-    {0x1600, 3, 4, Access::ReadWrite, Pdo::None},
-    {0x1600, 4, 4, Access::ReadWrite, Pdo::None},
+    {0x1600, 1, 4, Access::ReadWrite, Pdo::None},    {0x1600, 2, 4, Access::ReadWrite, Pdo::None},
+    {0x1600, 3, 4, Access::ReadWrite, Pdo::None},    {0x1600, 4, 4, Access::ReadWrite, Pdo::None},
     {0x1800, 0, 1, Access::Const, Pdo::None},  // TPDO1 communication
-    {0x1800, 1, 4, Access::ReadWrite, Pdo::None},
-    {0x1800, 2, 1, Access::ReadWrite, Pdo::None},
+    {0x1800, 1, 4, Access::ReadWrite, Pdo::None},    {0x1800, 2, 1, Access::ReadWrite, Pdo::None},
     {0x1A00, 0, 1, Access::ReadWrite, Pdo::None},  // TPDO1 mapping
-    {0x1A00, 1, 4, Access::ReadWrite, Pdo::None},
-    {0x1A00, 2, 4, Access::ReadWrite, Pdo::None},
-    {0x1A00, 3, 4, Access::ReadWrite, Pdo::None},
-    {0x1A00, 4, 4, Access::ReadWrite, Pdo::None},
+    {0x1A00, 1, 4, Access::ReadWrite, Pdo::None},    {0x1A00, 2, 4, Access::ReadWrite, Pdo::None},
+    {0x1A00, 3, 4, Access::ReadWrite, Pdo::None},    {0x1A00, 4, 4, Access::ReadWrite, Pdo::None},
     {0x603F, 0, 2, Access::ReadOnly, Pdo::Transmit},  // error code
     {0x6040, 0, 2, Access::ReadWrite, Pdo::Receive},  // controlword
     {0x6041, 0, 2, Access::ReadOnly, Pdo::Transmit},  // statusword
@@ -56,11 +49,9 @@ constexpr std::array<Object, SimulatedDrive::kObjectCount> kObjects{{
     {0x606C, 0, 4, Access::ReadOnly, Pdo::Transmit},  // velocity actual value
     {0x607A, 0, 4, Access::ReadWrite, Pdo::Receive},  // target position
     {0x607D, 0, 1, Access::Const, Pdo::None},         // software position limit
-    {0x607D, 1, 4, Access::ReadWrite, Pdo::None},
-    {0x607D, 2, 4, Access::ReadWrite, Pdo::None},
+    {0x607D, 1, 4, Access::ReadWrite, Pdo::None},    {0x607D, 2, 4, Access::ReadWrite, Pdo::None},
     {0x60C2, 0, 1, Access::Const, Pdo::None},  // interpolation time period
-    {0x60C2, 1, 1, Access::ReadWrite, Pdo::None},
-    {0x60C2, 2, 1, Access::ReadWrite, Pdo::None},
+    {0x60C2, 1, 1, Access::ReadWrite, Pdo::None},    {0x60C2, 2, 1, Access::ReadWrite, Pdo::None},
     {0x60F4, 0, 4, Access::ReadOnly, Pdo::Transmit},  // following error actual value
     {0x6502, 0, 4, Access::Const, Pdo::None},         // supported drive modes
 }};
@@ -133,16 +124,47 @@ void SimulatedDrive::reset_communication(std::int64_t now_ns, CanBus& bus, bool 
   std::int32_t actual = 0;
   (void)to_counts(joint_.scaling, position_, actual);  // within limits by construction
   const std::array<std::uint32_t, kObjectCount> defaults{
-      cia402::kServoDeviceType, 0, 0, 2, 0, 0,            // 0x1000 .. 0x1018
-      2, cob_id(FunctionCode::Rpdo1, node_), 255,         // 0x1400
-      1, 0x6040'0010U, 0, 0, 0,                           // 0x1600: controlword
-      2, cob_id(FunctionCode::Tpdo1, node_), 255,         // 0x1800
-      1, 0x6041'0010U, 0, 0, 0,                           // 0x1A00: statusword
-      0, 0, 0, kQuickStopStay, 0, 0, s(actual),            // 0x603F .. 0x6064
-      static_cast<std::uint32_t>(std::lround(window)), 10, 0, s(actual),  // 0x6065 .. 0x607A
-      2, s(limit_counts(joint_.scaling, joint_.min_position)),
-      s(limit_counts(joint_.scaling, joint_.max_position)),               // 0x607D
-      2, 1, static_cast<std::uint8_t>(-3), 0, kCspSupported};            // 0x60C2 .. 0x6502
+      cia402::kServoDeviceType,
+      0,
+      0,
+      2,
+      0,
+      0,  // 0x1000 .. 0x1018
+      2,
+      cob_id(FunctionCode::Rpdo1, node_),
+      255,  // 0x1400
+      1,
+      0x6040'0010U,
+      0,
+      0,
+      0,  // 0x1600: controlword
+      2,
+      cob_id(FunctionCode::Tpdo1, node_),
+      255,  // 0x1800
+      1,
+      0x6041'0010U,
+      0,
+      0,
+      0,  // 0x1A00: statusword
+      0,
+      0,
+      0,
+      kQuickStopStay,
+      0,
+      0,
+      s(actual),  // 0x603F .. 0x6064
+      static_cast<std::uint32_t>(std::lround(window)),
+      10,
+      0,
+      s(actual),  // 0x6065 .. 0x607A
+      2,
+      s(limit_counts(joint_.scaling, joint_.min_position)),
+      s(limit_counts(joint_.scaling, joint_.max_position)),  // 0x607D
+      2,
+      1,
+      static_cast<std::uint8_t>(-3),
+      0,
+      kCspSupported};  // 0x60C2 .. 0x6502
   for (std::size_t i = 0; i < kObjectCount; ++i) {
     if (whole_dictionary || is_communication(kObjects[i].index)) values_[i] = defaults[i];
   }
@@ -173,11 +195,21 @@ void SimulatedDrive::on_nmt(const CanFrame& frame, std::int64_t now_ns, CanBus& 
     return;
   }
   switch (command) {
-    case NmtCommand::Start: nmt_ = NmtState::Operational; break;
-    case NmtCommand::Stop: nmt_ = NmtState::Stopped; break;
-    case NmtCommand::EnterPreOperational: nmt_ = NmtState::PreOperational; break;
-    case NmtCommand::ResetNode: reset_communication(now_ns, bus, true); break;
-    case NmtCommand::ResetCommunication: reset_communication(now_ns, bus, false); break;
+    case NmtCommand::Start:
+      nmt_ = NmtState::Operational;
+      break;
+    case NmtCommand::Stop:
+      nmt_ = NmtState::Stopped;
+      break;
+    case NmtCommand::EnterPreOperational:
+      nmt_ = NmtState::PreOperational;
+      break;
+    case NmtCommand::ResetNode:
+      reset_communication(now_ns, bus, true);
+      break;
+    case NmtCommand::ResetCommunication:
+      reset_communication(now_ns, bus, false);
+      break;
   }
   // Leaving operational drops the power stage (CiA 402's reaction to a communication loss).
   if (nmt_ != NmtState::Operational && state_ == cia402::State::OperationEnabled) {
@@ -353,9 +385,9 @@ void SimulatedDrive::move(double dt) {
   (void)to_counts(joint_.scaling, position_, actual);  // the position stays within the limits
   set(cia402::kPositionActual, 0, static_cast<std::uint32_t>(actual));
   std::int32_t velocity_counts = 0;
-  (void)to_counts({joint_.scaling.counts_per_radian, joint_.scaling.gear_ratio, 0.0,
-                   joint_.scaling.direction},
-                  velocity, velocity_counts);
+  (void)to_counts(
+      {joint_.scaling.counts_per_radian, joint_.scaling.gear_ratio, 0.0, joint_.scaling.direction},
+      velocity, velocity_counts);
   set(0x606C, 0, static_cast<std::uint32_t>(velocity_counts));
   const std::int32_t error = enabled ? target_counts - actual : 0;
   set(0x60F4, 0, static_cast<std::uint32_t>(error));
@@ -407,6 +439,7 @@ void SimulatedDrive::on_sync(CanBus& bus) {
         fault_.kind != InjectedFault::RefuseMode && enabled_syncs_ >= fault_.after_syncs) {
       struck_ = true;
       if (fault_.kind == InjectedFault::DropOff) silent_ = true;
+      if (fault_.kind == InjectedFault::HeartbeatStops) heartbeat_dead_ = true;
       if (fault_.kind == InjectedFault::Emergency) {
         strike(static_cast<std::uint16_t>(EmcyCode::Overcurrent), bus);
       }
@@ -457,7 +490,7 @@ void SimulatedDrive::send_tpdo(CanBus& bus) {
 
 void SimulatedDrive::poll(std::int64_t now_ns, CanBus& bus) {
   const std::int64_t period_ns = std::int64_t{get(0x1017, 0)} * 1'000'000;
-  if (period_ns == 0 || silent_ || now_ns < next_heartbeat_ns_) return;
+  if (period_ns == 0 || heartbeat_dead_ || now_ns < next_heartbeat_ns_) return;
   send(heartbeat_frame(node_, nmt_), bus);
   next_heartbeat_ns_ = std::max(next_heartbeat_ns_ + period_ns, now_ns);
 }

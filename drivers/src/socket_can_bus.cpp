@@ -1,3 +1,9 @@
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <drivers/monotonic_clock.hpp>
+#include <drivers/socket_can_bus.hpp>
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
@@ -5,13 +11,6 @@
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <ctime>
-#include <drivers/monotonic_clock.hpp>
-#include <drivers/socket_can_bus.hpp>
 #include <utility>
 
 namespace birp::drivers {
@@ -21,8 +20,6 @@ void sleep_us(std::int64_t us) {
   const timespec pause = to_timespec(us * 1000);
   nanosleep(&pause, nullptr);
 }
-
-
 
 canid_t native_id(const CanFrame& frame) {
   canid_t id = frame.id;
@@ -103,8 +100,9 @@ Status SocketCanBus::open(const char* interface, const SocketCanOptions& options
   const int fd_frames = options.fd ? 1 : 0;
   const int own = options.receive_own ? 1 : 0;
   const can_err_mask_t errors =
-      options.report_errors ? (CAN_ERR_TX_TIMEOUT | CAN_ERR_CRTL | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED)
-                            : 0U;
+      options.report_errors
+          ? (CAN_ERR_TX_TIMEOUT | CAN_ERR_CRTL | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED)
+          : 0U;
   if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FD_FRAMES, &fd_frames, sizeof fd_frames) != 0 ||
       setsockopt(fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &own, sizeof own) != 0 ||
       setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &errors, sizeof errors) != 0 ||
@@ -146,8 +144,9 @@ Status SocketCanBus::receive(CanFrame& frame, std::int64_t timeout_us) {
   if (fd_ < 0) return Status::NotReady;
   canfd_frame native{};
   iovec io{&native, sizeof native};
-  alignas(cmsghdr) std::array<char, CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t))>
-      control{};
+  alignas(cmsghdr)
+      std::array<char, CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t))>
+          control{};
   msghdr message{};
   message.msg_iov = &io;
   message.msg_iovlen = 1;
@@ -207,7 +206,8 @@ Status SocketCanBus::set_filters(std::span<const CanFilter> filters) {
   // No filters at all: the kernel's default, everything.
   can_filter all{0, 0};
   const void* table = filters.empty() ? static_cast<const void*>(&all) : native.data();
-  const auto bytes = static_cast<socklen_t>(sizeof(can_filter) * std::max<std::size_t>(filters.size(), 1));
+  const auto bytes =
+      static_cast<socklen_t>(sizeof(can_filter) * std::max<std::size_t>(filters.size(), 1));
   if (setsockopt(fd_, SOL_CAN_RAW, CAN_RAW_FILTER, table, bytes) != 0) {
     last_errno_ = errno;
     return Status::IoError;

@@ -3,7 +3,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-
 #include <drivers/bus_load.hpp>
 #include <drivers/joint_scaling.hpp>
 
@@ -21,13 +20,13 @@ struct JointConfig {
 struct ArmConfig {
   std::size_t joint_count = 0;
   std::array<JointConfig, kMaxJoints> joints{};
-  std::int64_t cycle_period_ns = 4'000'000;     // SYNC period; written to each drive's 0x60C2
-  std::uint16_t heartbeat_period_ms = 100;      // each drive's producer time (0x1017)
-  std::uint16_t heartbeat_timeout_ms = 200;     // consumer: longer silence faults the drive
-  std::int64_t sdo_timeout_ns = 100'000'000;    // per expedited transfer
-  std::int64_t boot_timeout_ns = 2'000'000'000; // NMT reset communication to boot-up message
-  std::uint32_t feedback_miss_limit = 10;       // consecutive cycles without a TPDO -> fault
-  double following_error_window = 0.05;         // rad, written to 0x6065 (in increments)
+  std::int64_t cycle_period_ns = 4'000'000;       // SYNC period; written to each drive's 0x60C2
+  std::uint16_t heartbeat_period_ms = 100;        // each drive's producer time (0x1017)
+  std::uint16_t heartbeat_timeout_ms = 200;       // consumer: longer silence faults the drive
+  std::int64_t sdo_timeout_ns = 100'000'000;      // per expedited transfer
+  std::int64_t boot_timeout_ns = 2'000'000'000;   // NMT reset communication to boot-up message
+  std::uint32_t feedback_miss_limit = 10;         // consecutive cycles without a TPDO -> fault
+  double following_error_window = 0.05;           // rad, written to 0x6065 (in increments)
   std::uint16_t following_error_timeout_ms = 20;  // 0x6066
   bool produce_sync = true;  // false when the kernel (BcmSyncProducer) or another node sends it
   FrameFormat format = FrameFormat::Classic;

@@ -2,12 +2,11 @@
 
 #include <array>
 #include <cstdint>
-#include <span>
-
 #include <drivers/arm_config.hpp>
 #include <drivers/bus_load.hpp>
 #include <drivers/can_bus.hpp>
 #include <drivers/cia402_drive.hpp>
+#include <span>
 
 namespace birp::drivers {
 
@@ -21,8 +20,8 @@ enum class ArmPhase : std::uint8_t {
   Disabling,         // disable() or shutdown(): back to switch-on disabled
   QuickStopping,
   QuickStopped,
-  Faulted,           // a drive or the bus faulted; the others were quick-stopped
-  Off,               // shutdown() done: drives pre-operational, no more SYNC
+  Faulted,  // a drive or the bus faulted; the others were quick-stopped
+  Off,      // shutdown() done: drives pre-operational, no more SYNC
 };
 
 [[nodiscard]] const char* to_string(ArmPhase phase);

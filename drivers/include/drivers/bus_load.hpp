@@ -2,7 +2,6 @@
 
 #include <cstddef>
 #include <cstdint>
-
 #include <drivers/status.hpp>
 
 namespace birp::drivers {

@@ -1,10 +1,9 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
-
 #include <drivers/can_frame.hpp>
 #include <drivers/status.hpp>
+#include <span>
 
 namespace birp::drivers {
 

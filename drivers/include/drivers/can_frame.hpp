@@ -17,9 +17,9 @@ struct CanFrame {
   std::uint8_t length = 0;
   bool extended = false;
   bool fd = false;
-  bool bit_rate_switch = false;  // FD only: data phase at the data bit rate
-  bool remote = false;           // classic only
-  bool error = false;            // a controller error report (SocketCAN error frame), not bus data
+  bool bit_rate_switch = false;   // FD only: data phase at the data bit rate
+  bool remote = false;            // classic only
+  bool error = false;             // a controller error report (SocketCAN error frame), not bus data
   std::int64_t timestamp_ns = 0;  // receive time from the interface (CLOCK_REALTIME), 0 if unknown
   std::array<std::uint8_t, kFdMaxLength> data{};
 };

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-
 #include <drivers/arm_config.hpp>
 #include <drivers/can_bus.hpp>
 #include <drivers/cia402.hpp>
@@ -45,7 +44,7 @@ struct JointStatus {
   cia402::State state = cia402::State::NotReadyToSwitchOn;
   std::uint16_t statusword = 0;
   std::int32_t position_counts = 0;
-  double position = 0.0;       // rad, through the joint's scaling
+  double position = 0.0;        // rad, through the joint's scaling
   bool feedback_fresh = false;  // a TPDO arrived since the last SYNC
   std::uint32_t feedback_misses = 0;
   NmtState nmt_state = NmtState::BootUp;
@@ -124,8 +123,8 @@ class CiA402Drive {
   bool seen_operational_ = false;
   SdoClient sdo_;
   std::int32_t target_counts_ = 0;
-  std::uint8_t reset_pulse_ = 0;    // cycles of the fault reset pulse still to send
-  std::uint8_t reset_grace_ = 0;    // cycles in which a lingering Fault statusword is tolerated
+  std::uint8_t reset_pulse_ = 0;  // cycles of the fault reset pulse still to send
+  std::uint8_t reset_grace_ = 0;  // cycles in which a lingering Fault statusword is tolerated
   JointStatus status_;
 };
 

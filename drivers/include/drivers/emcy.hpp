@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-
 #include <drivers/can_frame.hpp>
 #include <drivers/status.hpp>
 

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <drivers/status.hpp>
 
 namespace birp::drivers {

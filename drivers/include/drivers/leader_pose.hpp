@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-
 #include <drivers/can_frame.hpp>
 #include <drivers/status.hpp>
 
@@ -19,14 +18,14 @@ inline constexpr double kLeaderPositionRange = 3.2767;  // m, the classic encodi
 enum class LeaderPoseFormat : std::uint8_t { Classic, Fd };
 
 struct LeaderPose {
-  std::array<double, 3> position{};                        // m
+  std::array<double, 3> position{};                       // m
   std::array<double, 4> orientation{0.0, 0.0, 0.0, 1.0};  // unit quaternion x, y, z, w
 };
 
 struct LeaderPoseMessage {
   LeaderPose pose;
-  std::uint32_t sequence = 0;       // +1 per sample; classic frames carry its low 8 bits
-  std::uint64_t timestamp_us = 0;   // sender's clock; classic frames carry the low 48 bits
+  std::uint32_t sequence = 0;      // +1 per sample; classic frames carry its low 8 bits
+  std::uint64_t timestamp_us = 0;  // sender's clock; classic frames carry the low 48 bits
 };
 
 // Which part of a classic pose a frame is.

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <drivers/leader_pose.hpp>
 
 namespace birp::drivers {
@@ -21,13 +20,14 @@ struct LeaderPoseSample {
 };
 
 struct LeaderPoseCounters {
-  std::uint64_t frames = 0;      // frames of the set, well-formed or not
-  std::uint64_t poses = 0;       // complete poses taken
+  std::uint64_t frames = 0;  // frames of the set, well-formed or not
+  std::uint64_t poses = 0;   // complete poses taken
   std::uint64_t malformed = 0;
-  std::uint64_t missed = 0;      // sequence numbers skipped (sum of gap sizes)
-  std::uint64_t gaps = 0;        // gap events
+  std::uint64_t missed = 0;              // sequence numbers skipped (sum of gap sizes)
+  std::uint64_t gaps = 0;                // gap events
   std::uint64_t stale_or_duplicate = 0;  // poses not newer than the latest: dropped
-  std::uint64_t incomplete = 0;  // classic poses abandoned for a newer sequence before all parts came
+  std::uint64_t incomplete =
+      0;  // classic poses abandoned for a newer sequence before all parts came
 };
 
 // Assembles leader poses from either format, keeps the latest two, and tells a gap in the

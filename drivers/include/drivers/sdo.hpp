@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <drivers/can_frame.hpp>
 #include <drivers/status.hpp>
 

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <drivers/can_bus.hpp>
 #include <drivers/sdo.hpp>
 

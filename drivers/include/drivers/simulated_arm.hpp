@@ -3,7 +3,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-
 #include <drivers/arm_config.hpp>
 #include <drivers/can_bus.hpp>
 #include <drivers/simulated_drive.hpp>

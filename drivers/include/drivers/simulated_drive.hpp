@@ -2,13 +2,12 @@
 
 #include <array>
 #include <cstdint>
-#include <numbers>
-
 #include <drivers/can_bus.hpp>
 #include <drivers/cia402.hpp>
 #include <drivers/joint_scaling.hpp>
 #include <drivers/nmt.hpp>
 #include <drivers/sdo.hpp>
+#include <numbers>
 
 namespace birp::drivers {
 
@@ -24,6 +23,7 @@ struct SimulatedJoint {
 enum class InjectedFault : std::uint8_t {
   None,
   DropOff,         // goes silent: no heartbeat, PDO or SDO answer any more
+  HeartbeatStops,  // the heartbeat producer dies, PDOs go on
   Emergency,       // EMCY 0x2310 (over-current) and the Fault state
   FollowingError,  // the joint sticks; the drive's following error monitor trips
   RefuseMode,      // accepts 0x6060 = 8 but never shows it in 0x6061
@@ -104,6 +104,7 @@ class SimulatedDrive {
   bool struck_ = false;
   bool stuck_ = false;
   bool silent_ = false;
+  bool heartbeat_dead_ = false;
   std::uint32_t sync_phase_ = 0;
   std::int64_t next_heartbeat_ns_ = 0;
   SimulatedDriveCounters counters_;

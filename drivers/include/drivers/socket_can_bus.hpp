@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-
 #include <drivers/can_bus.hpp>
 #include <drivers/transmit_retry.hpp>
 

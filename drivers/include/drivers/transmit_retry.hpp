@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <drivers/can_bus.hpp>
 
 namespace birp::drivers {
@@ -24,9 +23,13 @@ template <typename Write, typename Wait>
   std::int64_t wait_us = policy.first_wait_us;
   for (std::uint32_t attempt = 1;; ++attempt) {
     switch (write()) {
-      case WriteOutcome::Written: ++counters.sent; return Status::Ok;
-      case WriteOutcome::Failed: return Status::IoError;
-      case WriteOutcome::Busy: break;
+      case WriteOutcome::Written:
+        ++counters.sent;
+        return Status::Ok;
+      case WriteOutcome::Failed:
+        return Status::IoError;
+      case WriteOutcome::Busy:
+        break;
     }
     if (attempt >= policy.attempts) {
       ++counters.tx_dropped;

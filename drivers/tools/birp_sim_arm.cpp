@@ -1,0 +1,186 @@
+// birp-sim-arm: a CURI arm of virtual CiA 402 drives on a CAN interface (see drivers/README.md).
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <drivers/arm_config.hpp>
+#include <drivers/monotonic_clock.hpp>
+#include <drivers/simulated_arm.hpp>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include "tool_support.hpp"
+
+namespace {
+
+using namespace birp::drivers;
+
+constexpr const char* kUsage = R"(usage: birp-sim-arm --interface IF [options]
+
+A CURI arm of virtual CiA 402 drives (CANopen CiA 301 + 402, cyclic synchronous position) on a
+CAN interface, until SIGINT/SIGTERM or --duration. Encoder scaling: CURI's default map.
+
+  --interface IF       CAN interface (e.g. vcan0)
+  --first-node N       node ID of the first drive (default 1)
+  --joints N           number of drives (default 7, at most 8)
+  --limits FILE        CSV, one line per joint: min,max,max_velocity[,initial] (rad, rad/s);
+                       without it: +-pi, 2 rad/s, starting at 0
+  --fault SPEC         inject a fault, repeatable. SPEC is KIND:NODE[@SYNCS]: after SYNCS
+                       SYNCs in operation enabled (default 0), KIND is one of
+                       dropoff (goes silent), heartbeat-stop (PDOs go on), emcy (EMCY
+                       0x2310 + fault), following-error (the joint sticks), refuse-mode
+                       (never confirms 0x6060 = 8)
+  --fd                 open the interface for CAN FD (drives answer FD PDOs)
+  --duration SECONDS   stop after this long
+  --help
+)";
+
+bool read_limits(const char* path, SimulatedArmConfig& config) {
+  std::ifstream file(path);
+  if (!file) {
+    std::fprintf(stderr, "error: cannot open %s\n", path);
+    return false;
+  }
+  std::string line;
+  std::size_t joint = 0;
+  for (int number = 1; std::getline(file, line); ++number) {
+    if (line.empty() || line.rfind("min", 0) == 0) continue;  // blank lines, the header
+    std::array<double, 4> v{};
+    const bool four = tools::parse_csv_numbers(line, v);
+    const bool three = !four && tools::parse_csv_numbers(line, std::span(v).first(3));
+    if ((!four && !three) || joint == kMaxJoints) {
+      std::fprintf(stderr, "error: %s:%d: expected min,max,max_velocity[,initial]\n", path, number);
+      return false;
+    }
+    SimulatedJoint& j = config.joints[joint++];
+    j.min_position = v[0];
+    j.max_position = v[1];
+    j.max_velocity = v[2];
+    j.initial_position = four ? v[3] : 0.5 * (v[0] + v[1]);
+  }
+  if (joint != config.joint_count) {
+    std::fprintf(stderr, "error: %s has %zu joints, expected %zu\n", path, joint,
+                 config.joint_count);
+    return false;
+  }
+  return true;
+}
+
+bool parse_fault(std::string_view spec, const SimulatedArmConfig& config,
+                 std::array<FaultInjection, kMaxJoints>& faults) {
+  const std::size_t colon = spec.find(':');
+  if (colon == std::string_view::npos) return false;
+  const std::string_view kind = spec.substr(0, colon);
+  std::string_view rest = spec.substr(colon + 1);
+  std::uint64_t syncs = 0;
+  if (const std::size_t at = rest.find('@'); at != std::string_view::npos) {
+    if (!tools::parse_unsigned(rest.substr(at + 1), syncs) || syncs > UINT32_MAX) return false;
+    rest = rest.substr(0, at);
+  }
+  std::uint64_t node = 0;
+  if (!tools::parse_unsigned(rest, node) || node < config.first_node ||
+      node >= config.first_node + config.joint_count) {
+    return false;
+  }
+  FaultInjection fault;
+  fault.after_syncs = static_cast<std::uint32_t>(syncs);
+  if (kind == "dropoff")
+    fault.kind = InjectedFault::DropOff;
+  else if (kind == "heartbeat-stop")
+    fault.kind = InjectedFault::HeartbeatStops;
+  else if (kind == "emcy")
+    fault.kind = InjectedFault::Emergency;
+  else if (kind == "following-error")
+    fault.kind = InjectedFault::FollowingError;
+  else if (kind == "refuse-mode")
+    fault.kind = InjectedFault::RefuseMode;
+  else
+    return false;
+  faults[node - config.first_node] = fault;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* interface = nullptr;
+  const char* limits = nullptr;
+  bool fd = false;
+  double duration = 0.0;
+  SimulatedArmConfig config;
+  std::array<std::string_view, 16> fault_specs{};
+  std::size_t fault_count = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    std::uint64_t number = 0;
+    if (arg == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (arg == "--interface" && has_value) {
+      interface = argv[++i];
+    } else if (arg == "--limits" && has_value) {
+      limits = argv[++i];
+    } else if (arg == "--fd") {
+      fd = true;
+    } else if (arg == "--duration" && has_value && tools::parse_double(argv[++i], duration)) {
+    } else if (arg == "--first-node" && has_value && tools::parse_unsigned(argv[++i], number) &&
+               number >= 1 && number <= 127) {
+      config.first_node = static_cast<std::uint8_t>(number);
+    } else if (arg == "--joints" && has_value && tools::parse_unsigned(argv[++i], number) &&
+               number >= 1 && number <= kMaxJoints) {
+      config.joint_count = number;
+    } else if (arg == "--fault" && has_value && fault_count < fault_specs.size()) {
+      fault_specs[fault_count++] = argv[++i];
+    } else {
+      std::fprintf(stderr, "error: bad or incomplete option %s\n%s", argv[i], kUsage);
+      return 2;
+    }
+  }
+  if (interface == nullptr) {
+    std::fprintf(stderr, "error: --interface is required\n%s", kUsage);
+    return 2;
+  }
+  const ArmConfig curi = curi_arm_config();
+  for (std::size_t j = 0; j < kMaxJoints; ++j)
+    config.joints[j].scaling = curi.joints[0].scaling;
+  if (limits != nullptr && !read_limits(limits, config)) return 2;
+  for (std::size_t f = 0; f < fault_count; ++f) {
+    if (!parse_fault(fault_specs[f], config, config.faults)) {
+      std::fprintf(stderr, "error: bad --fault %.*s\n", static_cast<int>(fault_specs[f].size()),
+                   fault_specs[f].data());
+      return 2;
+    }
+  }
+  SocketCanBus bus;
+  if (!tools::open_bus(bus, interface, fd)) return 1;
+  tools::install_stop_handlers();
+  SimulatedArm arm(bus);
+  const std::int64_t start = monotonic_now_ns();
+  if (!is_ok(arm.power_on(config, start))) {
+    std::fprintf(stderr, "error: the joint limits or node IDs do not make an arm\n");
+    return 2;
+  }
+  const auto end = static_cast<std::int64_t>(duration * 1e9);
+  CanFrame frame;
+  while (tools::g_stop_requested == 0 && (end == 0 || monotonic_now_ns() - start < end)) {
+    const Status received = bus.receive(frame, 1000);
+    const std::int64_t now = monotonic_now_ns();
+    if (is_ok(received)) arm.on_frame(frame, now);
+    arm.poll(now);
+  }
+  for (std::size_t j = 0; j < arm.joint_count(); ++j) {
+    const SimulatedDrive& d = arm.drive(j);
+    std::fprintf(stderr,
+                 "node %u: %s, position %.6f rad, %llu SYNCs, %llu RPDOs, %llu SDO requests "
+                 "(%llu aborted), %llu frames ignored%s\n",
+                 d.node(), cia402::to_string(d.state()), d.position(),
+                 static_cast<unsigned long long>(d.counters().syncs),
+                 static_cast<unsigned long long>(d.counters().rpdos),
+                 static_cast<unsigned long long>(d.counters().sdo_requests),
+                 static_cast<unsigned long long>(d.counters().sdo_aborts),
+                 static_cast<unsigned long long>(d.counters().ignored),
+                 d.silent() ? ", silent" : "");
+  }
+  return 0;
+}

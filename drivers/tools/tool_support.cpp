@@ -1,0 +1,68 @@
+#include "tool_support.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace birp::drivers::tools {
+
+volatile std::sig_atomic_t g_stop_requested = 0;
+
+namespace {
+void request_stop(int /*signal*/) {
+  g_stop_requested = 1;
+}
+}  // namespace
+
+void install_stop_handlers() {
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+}
+
+bool open_bus(SocketCanBus& bus, const char* interface, bool fd) {
+  SocketCanOptions options;
+  options.fd = fd;
+  if (is_ok(bus.open(interface, options))) return true;
+  std::fprintf(stderr, "error: cannot open CAN interface %s%s: %s\n", interface,
+               fd ? " for CAN FD" : "", std::strerror(bus.last_errno()));
+  return false;
+}
+
+bool parse_double(std::string_view text, double& value) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, value);
+  return error == std::errc{} && ptr == end && std::isfinite(value);
+}
+
+bool parse_unsigned(std::string_view text, std::uint64_t& value) {
+  int base = 10;
+  if (text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X')) {
+    text.remove_prefix(2);
+    base = 16;
+  }
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, value, base);
+  return !text.empty() && error == std::errc{} && ptr == end;
+}
+
+bool parse_csv_numbers(std::string_view line, std::span<double> values) {
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+    line.remove_suffix(1);
+  std::size_t count = 0;
+  while (true) {
+    const std::size_t comma = line.find(',');
+    std::string_view field = line.substr(0, comma);
+    while (!field.empty() && field.front() == ' ')
+      field.remove_prefix(1);
+    while (!field.empty() && field.back() == ' ')
+      field.remove_suffix(1);
+    if (count == values.size() || !parse_double(field, values[count])) return false;
+    ++count;
+    if (comma == std::string_view::npos) break;
+    line.remove_prefix(comma + 1);
+  }
+  return count == values.size();
+}
+
+}  // namespace birp::drivers::tools

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <csignal>
+#include <cstdint>
+#include <drivers/socket_can_bus.hpp>
+#include <span>
+#include <string_view>
+
+namespace birp::drivers::tools {
+
+// Set by SIGINT / SIGTERM once install_stop_handlers() ran: the tools' loops end cleanly.
+extern volatile std::sig_atomic_t g_stop_requested;
+void install_stop_handlers();
+
+// Opens the interface or prints why (with the errno text) and returns false.
+[[nodiscard]] bool open_bus(SocketCanBus& bus, const char* interface, bool fd);
+
+// Whole-string number parsing for options and files: false on anything but a number.
+[[nodiscard]] bool parse_double(std::string_view text, double& value);
+[[nodiscard]] bool parse_unsigned(std::string_view text, std::uint64_t& value);  // 0x.. allowed
+
+// Splits a comma-separated line into numbers; false unless it has exactly values.size().
+[[nodiscard]] bool parse_csv_numbers(std::string_view line, std::span<double> values);
+
+}  // namespace birp::drivers::tools

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <drivers/leader_pose.hpp>
+#include <string>
+#include <vector>
+
+namespace birp::drivers::tools {
+
+// The leader trajectory file birp-leader streams, kept in this one reader so that the format can
+// be switched later: CSV with the header `time,x,y,z,qx,qy,qz,qw`, then one sample per line in
+// SI units (s, m, unit quaternion), times strictly increasing.
+struct TrajectorySample {
+  double time = 0.0;
+  LeaderPose pose;
+};
+
+// False with a message naming the line for a missing file, a wrong header, a bad number, a
+// non-increasing time, a quaternion far from unit length, or fewer than one sample.
+[[nodiscard]] bool read_trajectory_csv(const char* path, std::vector<TrajectorySample>& samples,
+                                       std::string& error);
+
+// The pose at time t (clamped to the file's span): positions linear, orientations normalised
+// linear interpolation along the shorter arc.
+[[nodiscard]] LeaderPose sample_trajectory(const std::vector<TrajectorySample>& samples, double t);
+
+}  // namespace birp::drivers::tools
