@@ -8,6 +8,9 @@ target_include_directories(birp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(birp_test_support PRIVATE birp_warnings)
 
 add_subdirectory(unit)
+if(BIRP_HOSTED)
+  add_subdirectory(vcan)
+endif()
 
 if(BIRP_BUILD_BENCHMARKS)
   add_subdirectory(bench)

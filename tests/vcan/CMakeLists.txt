@@ -1,0 +1,33 @@
+# Tests that need a CAN interface: each ctest runs its program through run-in-vcan (the host's
+# vcan, or a Debian-kernel VM), with can-utils and python3-can as independent peers.
+set(BIRP_VCAN_RUN ${CMAKE_CURRENT_SOURCE_DIR}/run-in-vcan)
+set(BIRP_VCAN_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/output)
+file(MAKE_DIRECTORY ${BIRP_VCAN_OUTPUT})
+
+function(birp_vcan_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE birp_drivers birp_drivers_tool_support birp::birp
+                                        GTest::gtest_main birp_warnings)
+  target_compile_definitions(${name} PRIVATE
+    BIRP_VCAN_OUTPUT_DIR="${BIRP_VCAN_OUTPUT}"
+    BIRP_VCAN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    BIRP_SIM_ARM_PATH="$<TARGET_FILE:birp-sim-arm>"
+    BIRP_LEADER_PATH="$<TARGET_FILE:birp-leader>")
+  add_dependencies(${name} birp-sim-arm birp-leader)
+endfunction()
+
+birp_vcan_program(vcan_socket_can_tests socket_can_vcan_test.cpp bus_load_vcan_test.cpp)
+birp_vcan_program(vcan_arm_tests arm_vcan_test.cpp)
+birp_vcan_program(vcan_leader_tests leader_vcan_test.cpp)
+
+function(birp_vcan_test name)
+  add_test(NAME vcan.${name} COMMAND ${BIRP_VCAN_RUN} --share ${BIRP_VCAN_OUTPUT} -- ${ARGN}
+           WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
+  set_tests_properties(vcan.${name} PROPERTIES LABELS vcan TIMEOUT 900)
+endfunction()
+
+birp_vcan_test(socket_can $<TARGET_FILE:vcan_socket_can_tests>)
+birp_vcan_test(arm $<TARGET_FILE:vcan_arm_tests>)
+birp_vcan_test(leader $<TARGET_FILE:vcan_leader_tests>)
+birp_vcan_test(python_master /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_master.py
+               --sim $<TARGET_FILE:birp-sim-arm>)

@@ -1,0 +1,193 @@
+// The ArmMaster against birp-sim-arm over SocketCAN, with can-utils as independent witnesses.
+#include <cstdio>
+#include <cstdlib>
+#include <drivers/emcy.hpp>
+#include <fstream>
+
+#include "arm_rig_vcan.hpp"
+
+namespace birp::drivers {
+namespace {
+
+using testing::ArmOnVcan;
+using testing::ChildProcess;
+using testing::output_path;
+
+// Starts candump -L and waits until it demonstrably records (a marker frame shows up).
+void start_recording(ChildProcess& candump, SocketCanBus& bus, const std::string& interface,
+                     const std::string& log) {
+  ASSERT_TRUE(candump.start({"candump", "-L", interface}, log));
+  CanFrame marker;
+  marker.id = 0x1BADCAFE;  // extended: outside every CANopen identifier
+  marker.extended = true;
+  for (int tries = 0; tries < 500; ++tries) {
+    ASSERT_EQ(bus.send(marker), Status::Ok);
+    std::ifstream file(log);
+    for (std::string line; std::getline(file, line);) {
+      if (line.find("1BADCAFE#") != std::string::npos) return;
+    }
+    sleep_until_ns(monotonic_now_ns() + 20'000'000);
+  }
+  FAIL() << "candump never recorded";
+}
+
+TEST_F(ArmOnVcan, BringsUpStreamsAndShutsDownRecordedByCandump) {
+  ChildProcess candump;
+  // The recording goes to local storage (in the VM a tmpfs): a slow shared folder would make
+  // candump drop frames.
+  const std::string log = testing::local_path("arm_stream.candump.log");
+  start_recording(candump, bus_, interface_, log);
+  start_sim();
+  bring_up_and_enable();
+  constexpr int kCycles = 3000;
+  std::vector<std::array<std::int32_t, 7>> sent(
+      static_cast<std::size_t>(kCycles));  // for the check of the recording
+  for (int k = 0; k < kCycles; ++k) {
+    const std::array<double, 7> q = wave(k);
+    ASSERT_EQ(master_.set_targets(q), Status::Ok);
+    ASSERT_EQ(cycle(), Status::Ok) << "cycle " << k << ": " << describe();
+    for (std::size_t j = 0; j < 7; ++j) {
+      ASSERT_EQ(to_counts(config_.joints[j].scaling, q[j], sent[static_cast<std::size_t>(k)][j]),
+                Status::Ok);
+    }
+  }
+  const std::string targets_path = output_path("arm_stream.targets.csv");
+  std::ofstream targets(targets_path);
+  targets << "cycle,node,target_counts\n";
+  for (std::size_t k = 0; k < sent.size(); ++k) {
+    for (std::size_t j = 0; j < 7; ++j)
+      targets << k << "," << j + 1 << "," << sent[k][j] << "\n";
+  }
+  targets.close();
+  ASSERT_EQ(master_.shutdown(), Status::Ok);
+  ASSERT_TRUE(run_until(ArmPhase::Off, 200));
+  const std::uint64_t syncs = master_.counters().cycles;
+  EXPECT_EQ(master_.counters().malformed, 0U);
+  EXPECT_EQ(master_.counters().tx_failures, 0U);
+  sleep_until_ns(monotonic_now_ns() + 300'000'000);
+  EXPECT_EQ(candump.stop(), 0);
+  const std::string command = std::string("/usr/bin/python3 ") + BIRP_VCAN_SOURCE_DIR +
+                              "/check_candump.py --log " + log + " --targets " + targets_path +
+                              " --nodes 7 --syncs " + std::to_string(syncs);
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  EXPECT_EQ(std::system(("cp " + log + " " + output_path("")).c_str()), 0);  // for inspection
+}
+
+TEST_F(ArmOnVcan, HeartbeatLossFaultsTheDriveWithinThreePeriodsAndQuickStopsTheOthers) {
+  start_sim({"--fault", "heartbeat-stop:3@300"});
+  bring_up_and_enable();
+  std::int64_t last_heartbeat = 0;
+  for (int k = 0; k < 2000 && master_.phase() == ArmPhase::OperationEnabled; ++k) {
+    last_heartbeat = master_.joint(2).last_heartbeat_ns;
+    ASSERT_EQ(master_.set_targets(wave(k)), Status::Ok);
+    (void)cycle();
+  }
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  EXPECT_EQ(master_.fault().kind, FaultKind::HeartbeatLost) << describe();
+  EXPECT_EQ(master_.fault().joint, 2);
+  const std::int64_t period = std::int64_t{config_.heartbeat_period_ms} * 1'000'000;
+  EXPECT_LE(master_.fault().time_ns - last_heartbeat, 3 * period);
+  EXPECT_GT(master_.fault().time_ns - last_heartbeat, period);
+  for (int k = 0; k < 25; ++k)
+    (void)cycle();
+  for (std::size_t j = 0; j < 7; ++j) {
+    if (j != 2) {
+      EXPECT_EQ(master_.joint(j).state, cia402::State::QuickStopActive) << j;
+    }
+  }
+}
+
+TEST_F(ArmOnVcan, EmergencyFaultsThatDriveAndQuickStopsTheOthers) {
+  start_sim({"--fault", "emcy:4@300"});
+  bring_up_and_enable();
+  (void)stream(2000);
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  EXPECT_EQ(master_.fault().kind, FaultKind::Emergency) << describe();
+  EXPECT_EQ(master_.fault().joint, 3);
+  EXPECT_EQ(master_.joint(3).emcy_code, static_cast<std::uint16_t>(EmcyCode::Overcurrent));
+  for (int k = 0; k < 25; ++k)
+    (void)cycle();
+  for (std::size_t j = 0; j < 7; ++j) {
+    const cia402::State expected = j == 3 ? cia402::State::Fault : cia402::State::QuickStopActive;
+    EXPECT_EQ(master_.joint(j).state, expected) << j;
+  }
+  ASSERT_EQ(master_.reset_faults(), Status::Ok);
+  EXPECT_TRUE(run_until(ArmPhase::Ready, 200)) << to_string(master_.phase());
+}
+
+TEST_F(ArmOnVcan, AFloodOfForeignAndMalformedFramesIsCountedAndIgnored) {
+  start_sim();
+  bring_up_and_enable();
+  // cangen floods: random extended identifiers, another node's TPDO (foreign); our drives'
+  // TPDO, heartbeat and SDO answer identifiers with wrong lengths (malformed).
+  struct Flood {
+    std::vector<std::string> args;
+    std::uint64_t foreign;
+    std::uint64_t malformed;
+  };
+  const std::vector<Flood> floods{{{"-e", "-n", "400"}, 400, 0},
+                                  {{"-I", "1D0", "-L", "6", "-n", "300"}, 300, 0},
+                                  {{"-I", "183", "-L", "3", "-n", "300"}, 0, 300},
+                                  {{"-I", "705", "-L", "2", "-n", "300"}, 0, 300},
+                                  {{"-I", "582", "-L", "5", "-n", "300"}, 0, 300}};
+  std::vector<ChildProcess> cangens(floods.size());
+  std::uint64_t foreign = 0;
+  std::uint64_t malformed = 0;
+  for (std::size_t f = 0; f < floods.size(); ++f) {
+    std::vector<std::string> argv{"cangen", interface_, "-g", "1", "-p", "10"};
+    argv.insert(argv.end(), floods[f].args.begin(), floods[f].args.end());
+    ASSERT_TRUE(cangens[f].start(argv));
+    foreign += floods[f].foreign;
+    malformed += floods[f].malformed;
+  }
+  int k = 0;
+  for (bool busy = true; busy && k < 20000; ++k) {
+    ASSERT_EQ(master_.set_targets(wave(k)), Status::Ok);
+    ASSERT_EQ(cycle(), Status::Ok) << to_string(master_.phase());
+    busy = false;
+    for (ChildProcess& c : cangens)
+      busy = busy || c.running();
+  }
+  for (ChildProcess& c : cangens)
+    EXPECT_EQ(c.wait(), 0);
+  for (int extra = 0; extra < 50; ++extra, ++k) {
+    ASSERT_EQ(master_.set_targets(wave(k)), Status::Ok);
+    ASSERT_EQ(cycle(), Status::Ok);
+  }
+  EXPECT_EQ(master_.phase(), ArmPhase::OperationEnabled);
+  const BusCounters bus = bus_.counters();
+  if (bus.rx_overflow == 0) {
+    EXPECT_EQ(master_.counters().foreign, foreign);
+    EXPECT_EQ(master_.counters().malformed, malformed);
+  } else {  // the kernel dropped some: all that came were counted, none more
+    EXPECT_LE(master_.counters().foreign + master_.counters().malformed, foreign + malformed);
+  }
+  EXPECT_TRUE(sim_.running()) << "birp-sim-arm died in the flood";
+}
+
+TEST_F(ArmOnVcan, BusOffFromTheControllerIsReported) {
+  start_sim();
+  bring_up_and_enable();
+  (void)stream(50);
+  // A controller's bus-off report, as a CAN driver delivers it (CAN_ERR_FLAG | CAN_ERR_BUSOFF).
+  ChildProcess cansend;
+  ASSERT_TRUE(cansend.start({"cansend", interface_, "20000040#0000000000000000"}));
+  EXPECT_EQ(cansend.wait(), 0);
+  (void)stream(100);
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  EXPECT_EQ(master_.fault().kind, FaultKind::BusOff);
+  EXPECT_EQ(master_.fault().joint, -1);
+  EXPECT_EQ(bus_.state(), BusState::BusOff);
+}
+
+TEST_F(ArmOnVcan, ADriveThatRefusesTheModeFailsTheBringUp) {
+  start_sim({"--fault", "refuse-mode:5"});
+  next_ = monotonic_now_ns();
+  ASSERT_EQ(master_.start(config_, next_), Status::Ok);
+  ASSERT_TRUE(run_until(ArmPhase::BringUpFailed, 3000)) << to_string(master_.phase());
+  EXPECT_EQ(master_.fault().kind, FaultKind::ModeNotConfirmed);
+  EXPECT_EQ(master_.fault().joint, 4);
+}
+
+}  // namespace
+}  // namespace birp::drivers
