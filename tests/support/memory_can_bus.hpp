@@ -18,7 +18,15 @@ class MemoryCanBus final : public drivers::CanBus {
 
   class Network {
    public:
-    void attach(MemoryCanBus* bus) { endpoints_[count_++] = bus; }
+    void attach(MemoryCanBus* bus) {
+      if (count_ == endpoints_.size()) std::abort();  // a test with more endpoints than planned
+      endpoints_[count_++] = bus;
+    }
+    void detach(const MemoryCanBus* bus) {
+      for (std::size_t i = 0; i < count_; ++i) {
+        if (endpoints_[i] == bus) endpoints_[i] = endpoints_[--count_];
+      }
+    }
     void deliver(const MemoryCanBus* from, const drivers::CanFrame& frame) {
       for (std::size_t i = 0; i < count_; ++i) {
         if (endpoints_[i] != from) endpoints_[i]->enqueue(frame);
@@ -31,6 +39,7 @@ class MemoryCanBus final : public drivers::CanBus {
   };
 
   explicit MemoryCanBus(Network& network) : network_(network) { network.attach(this); }
+  ~MemoryCanBus() override { network_.detach(this); }
 
   drivers::Status send(const drivers::CanFrame& frame) override {
     if (!drivers::is_well_formed(frame)) return drivers::Status::InvalidArgument;

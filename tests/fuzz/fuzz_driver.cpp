@@ -1,0 +1,45 @@
+// Runs a libFuzzer-style target without libFuzzer (GCC builds): a bounded, seeded number of
+// random inputs, so that a fuzz ctest is repeatable and can fail. Usage:
+//   <target> [--runs N] [--seed S] [--max-length L] [FILE...]   (files: inputs to replay first)
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+int main(int argc, char** argv) {
+  unsigned long runs = 10000;
+  unsigned long seed = 1;
+  std::size_t max_length = 512;
+  std::vector<const char*> files;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
+      runs = std::strtoul(argv[++i], nullptr, 10);
+    } else if (std::strcmp(argv[i], "--seed") == 0 && i + 1 < argc) {
+      seed = std::strtoul(argv[++i], nullptr, 10);
+    } else if (std::strcmp(argv[i], "--max-length") == 0 && i + 1 < argc) {
+      max_length = std::strtoul(argv[++i], nullptr, 10);
+    } else {
+      files.push_back(argv[i]);
+    }
+  }
+  for (const char* path : files) {
+    std::ifstream file(path, std::ios::binary);
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), {});
+    LLVMFuzzerTestOneInput(bytes.data(), bytes.size());
+  }
+  std::mt19937_64 random(seed);
+  std::vector<std::uint8_t> input;
+  for (unsigned long run = 0; run < runs; ++run) {
+    input.resize(random() % (max_length + 1));
+    for (std::uint8_t& b : input) b = static_cast<std::uint8_t>(random());
+    LLVMFuzzerTestOneInput(input.data(), input.size());
+  }
+  std::printf("%lu random inputs (seed %lu), %zu files: no crash\n", runs, seed, files.size());
+  return 0;
+}
