@@ -71,6 +71,19 @@ void CiA402Drive::add_write(std::uint16_t index, std::uint8_t subindex, std::uin
   steps_[step_count_++] = {StepKind::Write, index, subindex, size, value};
 }
 
+// A PDO is disabled while its mapping changes (CiA 301), then enabled with its COB-ID;
+// synchronous, on every SYNC.
+void CiA402Drive::add_pdo(std::uint16_t communication, std::uint16_t map, std::uint32_t cob,
+                          std::uint32_t first, std::uint32_t second) {
+  add_write(communication, 1, 4, kPdoDisabled | cob);
+  add_write(communication, 2, 1, kSynchronousEverySync);
+  add_write(map, 0, 1, 0);
+  add_write(map, 1, 4, first);
+  add_write(map, 2, 4, second);
+  add_write(map, 0, 1, 2);
+  add_write(communication, 1, 4, cob);
+}
+
 void CiA402Drive::add_read(StepKind kind, std::uint16_t index) {
   steps_[step_count_++] = {kind, index, 0, 0, 0};
 }
@@ -102,21 +115,10 @@ Status CiA402Drive::configure(const JointConfig& joint, const ArmConfig& arm) {
   const std::uint32_t tpdo = cob_id(FunctionCode::Tpdo1, node);
   add_read(StepKind::CheckDeviceType, 0x1000);
   add_write(0x1017, 0, 2, arm.heartbeat_period_ms);
-  // A PDO is disabled while its mapping changes (CiA 301), then enabled with its COB-ID.
-  add_write(0x1400, 1, 4, kPdoDisabled | rpdo);
-  add_write(0x1400, 2, 1, kSynchronousEverySync);
-  add_write(0x1600, 0, 1, 0);
-  add_write(0x1600, 1, 4, mapping(cia402::kControlword, 0, 16));
-  add_write(0x1600, 2, 4, mapping(cia402::kTargetPosition, 0, 32));
-  add_write(0x1600, 0, 1, 2);
-  add_write(0x1400, 1, 4, rpdo);
-  add_write(0x1800, 1, 4, kPdoDisabled | tpdo);
-  add_write(0x1800, 2, 1, kSynchronousEverySync);
-  add_write(0x1A00, 0, 1, 0);
-  add_write(0x1A00, 1, 4, mapping(cia402::kStatusword, 0, 16));
-  add_write(0x1A00, 2, 4, mapping(cia402::kPositionActual, 0, 32));
-  add_write(0x1A00, 0, 1, 2);
-  add_write(0x1800, 1, 4, tpdo);
+  add_pdo(0x1400, 0x1600, rpdo, mapping(cia402::kControlword, 0, 16),
+          mapping(cia402::kTargetPosition, 0, 32));
+  add_pdo(0x1800, 0x1A00, tpdo, mapping(cia402::kStatusword, 0, 16),
+          mapping(cia402::kPositionActual, 0, 32));
   add_write(cia402::kFollowingErrorWindow, 0, 4, static_cast<std::uint32_t>(std::lround(window)));
   add_write(cia402::kFollowingErrorTimeout, 0, 2, arm.following_error_timeout_ms);
   add_write(cia402::kInterpolationPeriod, 1, 1, period_value);
@@ -169,7 +171,7 @@ Status CiA402Drive::on_frame(const CanFrame& frame, std::int64_t now_ns) {
     on_tpdo(frame, now_ns);
     return Status::Ok;
   }
-  if (frame.id == cob_id(FunctionCode::SdoResponse, node)) {
+  if (frame.id == cob_id(FunctionCode::SdoTx, node)) {
     const Status s = sdo_.on_response(frame);
     return s == Status::Malformed ? s : Status::Ok;
   }

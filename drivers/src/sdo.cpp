@@ -5,11 +5,16 @@
 namespace birp::drivers {
 namespace {
 
-// Command specifiers in the top three bits of byte 0.
-constexpr std::uint8_t kInitiateDownloadRequest = 1;
-constexpr std::uint8_t kInitiateUploadRequest = 2;
-constexpr std::uint8_t kInitiateUploadResponse = 2;
-constexpr std::uint8_t kInitiateDownloadResponse = 3;
+// Command specifiers (top three bits of byte 0) of each direction. Data travels with the
+// download request and with the upload response.
+struct Direction {
+  FunctionCode code;
+  std::uint8_t download;
+  std::uint8_t upload;
+  SdoKind with_data;
+};
+constexpr Direction kRequest{FunctionCode::SdoRx, 1, 2, SdoKind::Download};
+constexpr Direction kResponse{FunctionCode::SdoTx, 3, 2, SdoKind::Upload};
 constexpr std::uint8_t kAbort = 4;
 
 CanFrame sdo_frame(std::uint32_t id, std::uint8_t command, std::uint16_t index,
@@ -43,75 +48,54 @@ bool has_sdo_shape(const CanFrame& frame) {
   return frame.length == 8 && !frame.extended && !frame.remote && !frame.fd;
 }
 
+CanFrame encode(const Direction& direction, std::uint8_t node, const SdoMessage& message) {
+  const std::uint32_t id = cob_id(direction.code, node);
+  if (message.kind == SdoKind::Abort) {
+    return sdo_frame(id, kAbort << 5U, message.index, message.subindex, message.abort_code);
+  }
+  const std::uint8_t specifier =
+      message.kind == SdoKind::Download ? direction.download : direction.upload;
+  if (message.kind == direction.with_data) {
+    return sdo_frame(id, expedited(specifier, message.size), message.index, message.subindex,
+                     message.value);
+  }
+  return sdo_frame(id, static_cast<std::uint8_t>(specifier << 5U), message.index, message.subindex,
+                   0);
+}
+
+Status decode(const Direction& direction, const CanFrame& frame, SdoMessage& message) {
+  if (!has_sdo_shape(frame)) return Status::Malformed;
+  message.index = get_le<std::uint16_t>(frame.data, 1);
+  message.subindex = frame.data[3];
+  const std::uint8_t specifier = frame.data[0] >> 5U;
+  if (specifier == kAbort) {
+    message.kind = SdoKind::Abort;
+    message.abort_code = get_le<std::uint32_t>(frame.data, 4);
+    return Status::Ok;
+  }
+  if (specifier != direction.download && specifier != direction.upload) return Status::Malformed;
+  message.kind = specifier == direction.download ? SdoKind::Download : SdoKind::Upload;
+  message.size = 0;
+  if (message.kind != direction.with_data) return Status::Ok;
+  return expedited_payload(frame, message.size, message.value);
+}
+
 }  // namespace
 
 CanFrame encode_sdo_request(std::uint8_t node, const SdoRequest& request) {
-  const std::uint32_t id = cob_id(FunctionCode::SdoRequest, node);
-  switch (request.kind) {
-    case SdoKind::Download:
-      return sdo_frame(id, expedited(kInitiateDownloadRequest, request.size), request.index,
-                       request.subindex, request.value);
-    case SdoKind::Upload:
-      return sdo_frame(id, kInitiateUploadRequest << 5U, request.index, request.subindex, 0);
-    case SdoKind::Abort:
-      break;
-  }
-  return sdo_frame(id, kAbort << 5U, request.index, request.subindex, request.abort_code);
+  return encode(kRequest, node, request);
 }
 
 Status decode_sdo_request(const CanFrame& frame, SdoRequest& request) {
-  if (!has_sdo_shape(frame)) return Status::Malformed;
-  request.index = get_le<std::uint16_t>(frame.data, 1);
-  request.subindex = frame.data[3];
-  switch (frame.data[0] >> 5U) {
-    case kInitiateDownloadRequest:
-      request.kind = SdoKind::Download;
-      return expedited_payload(frame, request.size, request.value);
-    case kInitiateUploadRequest:
-      request.kind = SdoKind::Upload;
-      request.size = 0;
-      return Status::Ok;
-    case kAbort:
-      request.kind = SdoKind::Abort;
-      request.abort_code = get_le<std::uint32_t>(frame.data, 4);
-      return Status::Ok;
-    default:
-      return Status::Malformed;
-  }
+  return decode(kRequest, frame, request);
 }
 
 CanFrame encode_sdo_response(std::uint8_t node, const SdoResponse& response) {
-  const std::uint32_t id = cob_id(FunctionCode::SdoResponse, node);
-  switch (response.kind) {
-    case SdoKind::Download:
-      return sdo_frame(id, kInitiateDownloadResponse << 5U, response.index, response.subindex, 0);
-    case SdoKind::Upload:
-      return sdo_frame(id, expedited(kInitiateUploadResponse, response.size), response.index,
-                       response.subindex, response.value);
-    case SdoKind::Abort:
-      break;
-  }
-  return sdo_frame(id, kAbort << 5U, response.index, response.subindex, response.abort_code);
+  return encode(kResponse, node, response);
 }
 
 Status decode_sdo_response(const CanFrame& frame, SdoResponse& response) {
-  if (!has_sdo_shape(frame)) return Status::Malformed;
-  response.index = get_le<std::uint16_t>(frame.data, 1);
-  response.subindex = frame.data[3];
-  switch (frame.data[0] >> 5U) {
-    case kInitiateDownloadResponse:
-      response.kind = SdoKind::Download;
-      return Status::Ok;
-    case kInitiateUploadResponse:
-      response.kind = SdoKind::Upload;
-      return expedited_payload(frame, response.size, response.value);
-    case kAbort:
-      response.kind = SdoKind::Abort;
-      response.abort_code = get_le<std::uint32_t>(frame.data, 4);
-      return Status::Ok;
-    default:
-      return Status::Malformed;
-  }
+  return decode(kResponse, frame, response);
 }
 
 }  // namespace birp::drivers

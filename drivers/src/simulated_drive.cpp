@@ -182,7 +182,7 @@ void SimulatedDrive::on_frame(const CanFrame& frame, std::int64_t now_ns, CanBus
     if (nmt_ == NmtState::Operational && is_sync(frame)) on_sync(bus);
   } else if (frame.id == get(0x1400, 1) && nmt_ == NmtState::Operational) {
     on_rpdo(frame, bus);  // a valid COB-ID never has bit 31 set, so this is the enabled RPDO
-  } else if (frame.id == cob_id(FunctionCode::SdoRequest, node_) && nmt_ != NmtState::Stopped) {
+  } else if (frame.id == cob_id(FunctionCode::SdoRx, node_) && nmt_ != NmtState::Stopped) {
     on_sdo(frame, now_ns, bus);
   }
 }

@@ -27,7 +27,8 @@ struct Snapshots {
 
   void pump() {
     CanFrame frame;
-    while (is_ok(sim_bus.receive(frame, 0))) sim.on_frame(frame, now);
+    while (is_ok(sim_bus.receive(frame, 0)))
+      sim.on_frame(frame, now);
     sim.poll(now);
   }
 

@@ -3,9 +3,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <span>
-
 #include <drivers/can_frame.hpp>
+#include <span>
 
 namespace birp::testing {
 
@@ -38,7 +37,8 @@ class FrameSource {
                                 : raw & drivers::kStandardIdMask;
     }
     frame.length = static_cast<std::uint8_t>(take() % (drivers::kFdMaxLength + 1));
-    for (std::size_t i = 0; i < frame.length; ++i) frame.data[i] = take();
+    for (std::size_t i = 0; i < frame.length; ++i)
+      frame.data[i] = take();
     if (!first_bytes_.empty() && (flags & 0x40U) == 0) {
       frame.data[0] = first_bytes_[frame.data[0] % first_bytes_.size()];
     }

@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   std::vector<std::uint8_t> input;
   for (unsigned long run = 0; run < runs; ++run) {
     input.resize(random() % (max_length + 1));
-    for (std::uint8_t& b : input) b = static_cast<std::uint8_t>(random());
+    for (std::uint8_t& b : input)
+      b = static_cast<std::uint8_t>(random());
     LLVMFuzzerTestOneInput(input.data(), input.size());
   }
   std::printf("%lu random inputs (seed %lu), %zu files: no crash\n", runs, seed, files.size());

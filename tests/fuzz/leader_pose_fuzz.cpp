@@ -26,7 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // Whatever came in, what the receiver holds is a pose: finite, unit quaternion.
     const LeaderPose& pose = receiver.latest().pose;
     double norm = 0.0;
-    for (double q : pose.orientation) norm += q * q;
+    for (double q : pose.orientation)
+      norm += q * q;
     if (receiver.counters().poses > 0 && !(norm > 0.99 && norm < 1.01)) __builtin_trap();
   }
   return 0;

@@ -110,12 +110,20 @@ vm_run() {
   vm_rundir=$run
   trap 'rm -rf "$vm_rundir"' EXIT
   echo "$run" > "$run/rundir"
-  echo /bin/bash > "$run/shell"
+  # amd64 chroots into the host's root; another architecture cannot run the host's programs and
+  # stays in the initramfs (busybox) with the host's folders bound in and its cross libraries.
+  if [ "$arch" = "$(dpkg --print-architecture)" ]; then echo chroot; else echo direct; fi > "$run/mode"
+  # A POSIX sh script (busybox runs it too): single-quoted values survive any content.
+  quote() { printf "'%s'" "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")"; }
   {
-    echo "cd $(printf '%q' "${writable[0]}") || exit 125"
-    export -p | grep -vE '^declare -x (BASHOPTS|SHELLOPTS|PWD|OLDPWD|SHLVL|_|TMPDIR)='
+    echo "cd $(quote "${writable[0]}") || exit 125"
+    local name
+    while IFS= read -r name; do
+      case $name in BASHOPTS|SHELLOPTS|PWD|OLDPWD|SHLVL|_|TMPDIR|BASH_*) continue ;; esac
+      echo "export $name=$(quote "${!name}")"
+    done < <(compgen -e)
     echo "export BIRP_CAN_IF=vcan0"
-    printf 'exec'; printf ' %q' "$@"; echo
+    printf 'exec'; for a in "$@"; do printf ' %s' "$(quote "$a")"; done; echo
   } > "$run/run.sh"
   local shares=() i=0 dir
   : > "$run/mounts"

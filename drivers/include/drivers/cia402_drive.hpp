@@ -101,6 +101,8 @@ class CiA402Drive {
 
   void add_write(std::uint16_t index, std::uint8_t subindex, std::uint8_t size,
                  std::uint32_t value);
+  void add_pdo(std::uint16_t communication, std::uint16_t map, std::uint32_t cob,
+               std::uint32_t first, std::uint32_t second);
   void add_read(StepKind kind, std::uint16_t index);
   void run_script(std::int64_t now_ns, CanBus& bus);
   void finish_step(std::int64_t now_ns);

@@ -11,8 +11,8 @@ enum class FunctionCode : std::uint16_t {
   Emcy = 0x080,  // node ID 1..127
   Tpdo1 = 0x180,
   Rpdo1 = 0x200,
-  SdoResponse = 0x580,  // server to client
-  SdoRequest = 0x600,   // client to server
+  SdoTx = 0x580,  // server to client (the server's transmit SDO)
+  SdoRx = 0x600,  // client to server
   Heartbeat = 0x700,
 };
 

@@ -27,25 +27,19 @@ enum class SdoAbortCode : std::uint32_t {
 // Expedited transfers only (at most 4 data bytes): what CiA 402 configuration needs.
 enum class SdoKind : std::uint8_t { Download, Upload, Abort };
 
-// Client to server: write (Download) value of size bytes, read (Upload), or abort.
-struct SdoRequest {
+// One SDO frame's meaning. From client to server (a request): write value of size bytes
+// (Download), read (Upload), or abort. From server to client (a response): download confirmed
+// (Download), upload data (Upload, size 0 when the server did not indicate it), or abort.
+struct SdoMessage {
   SdoKind kind = SdoKind::Upload;
   std::uint16_t index = 0;
   std::uint8_t subindex = 0;
-  std::uint8_t size = 0;  // 1..4 for downloads
+  std::uint8_t size = 0;  // 1..4 where the frame carries data
   std::uint32_t value = 0;
   std::uint32_t abort_code = 0;
 };
-
-// Server to client: download confirmed (Download), upload data (Upload) or abort.
-struct SdoResponse {
-  SdoKind kind = SdoKind::Download;
-  std::uint16_t index = 0;
-  std::uint8_t subindex = 0;
-  std::uint8_t size = 0;  // 1..4 for uploads; 0 when the server did not indicate it
-  std::uint32_t value = 0;
-  std::uint32_t abort_code = 0;
-};
+using SdoRequest = SdoMessage;
+using SdoResponse = SdoMessage;
 
 [[nodiscard]] CanFrame encode_sdo_request(std::uint8_t node, const SdoRequest& request);
 // Malformed for anything but an 8-byte expedited request or abort; index and subindex are

@@ -39,7 +39,7 @@ struct DriveRig {
     pump();
     CanFrame frame;
     while (is_ok(master_bus.receive(frame, 0))) {
-      if (frame.id == cob_id(FunctionCode::SdoResponse, kNode)) (void)client.on_response(frame);
+      if (frame.id == cob_id(FunctionCode::SdoTx, kNode)) (void)client.on_response(frame);
     }
     client.poll(now + 2'000'000, master_bus);
     const std::uint32_t abort = client.state() == SdoTransferState::Done ? 0 : client.abort_code();
@@ -121,7 +121,7 @@ TEST(SimulatedDrive, AbortsWithTheCiA301Codes) {
 TEST(SimulatedDrive, AbortsSegmentedTransfers) {
   DriveRig rig;
   CanFrame frame;
-  frame.id = cob_id(FunctionCode::SdoRequest, kNode);
+  frame.id = cob_id(FunctionCode::SdoRx, kNode);
   frame.length = 8;
   frame.data = {0x21, 0x00, 0x10, 0x00, 4, 0, 0, 0};  // initiate segmented download of 0x1000
   CanFrame answer;
