@@ -31,7 +31,7 @@ CanFrame sdo_frame(std::uint32_t id, std::uint8_t command, std::uint16_t index,
 
 // Byte 0 of an expedited transfer carrying size bytes: e = 1, s = 1, n = 4 - size.
 std::uint8_t expedited(std::uint8_t specifier, std::uint8_t size) {
-  return static_cast<std::uint8_t>((specifier << 5U) | ((4U - size) << 2U) | 0x03U);
+  return static_cast<std::uint8_t>((unsigned{specifier} << 5U) | ((4U - size) << 2U) | 0x03U);
 }
 
 // Size and value of an expedited payload; size 0 when the sender did not indicate it.

@@ -3,7 +3,6 @@
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/nmt.hpp>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -25,14 +24,20 @@ struct Totals {
 // Sums canbusload's per-interval lines: " <if>@<bitrate> <frames> <bits> <payload bits> <load>%".
 Totals read_canbusload(const std::string& path, const std::string& interface) {
   std::ifstream file(path);
-  const std::regex line("^\\s*" + interface + "@\\d+\\s+(\\d+)\\s+(\\d+)\\s+\\d+\\s+\\d+%");
   Totals totals;
-  std::string text;
-  while (std::getline(file, text)) {
-    std::smatch m;
-    if (!std::regex_search(text, m, line)) continue;
-    totals.frames += std::stoull(m[1]);
-    totals.bits += std::stoull(m[2]);
+  for (std::string text; std::getline(file, text);) {
+    std::istringstream fields(text);
+    std::string name;
+    std::uint64_t frames = 0;
+    std::uint64_t bits = 0;
+    std::uint64_t payload = 0;
+    std::string load;
+    if (!(fields >> name >> frames >> bits >> payload >> load) ||
+        name.rfind(interface + "@", 0) != 0 || load.back() != '%') {
+      continue;
+    }
+    totals.frames += frames;
+    totals.bits += bits;
     ++totals.lines;
   }
   return totals;
