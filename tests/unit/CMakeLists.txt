@@ -1,4 +1,5 @@
 add_subdirectory(libbirp)
 if(BIRP_HOSTED)
   add_subdirectory(runtime)
+  add_subdirectory(drivers)
 endif()
