@@ -12,6 +12,13 @@ namespace birp::testing {
 
 using Rng = std::mt19937_64;
 
+// An index below n, as rng() % n (the stream the seeded tests were written with); the cast keeps
+// 32-bit targets, whose size_t is narrower than the engine's result, free of warnings.
+template <typename Engine>
+[[nodiscard]] std::size_t random_index(Engine& rng, std::size_t n) {
+  return static_cast<std::size_t>(rng() % n);
+}
+
 template <typename S>
 [[nodiscard]] S uniform(Rng& rng, double lo, double hi) {
   return static_cast<S>(std::uniform_real_distribution<double>(lo, hi)(rng));

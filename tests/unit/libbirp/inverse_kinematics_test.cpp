@@ -21,6 +21,13 @@ SerialChain<S, curi::kArmJoints> left_arm() {
   return chain;
 }
 
+// Not IkTarget<S>{position, {}, false}: the `{}` default-constructs the Eigen orientation, which
+// leaves it uninitialised (garbage that solve_ik rightly rejects as non-finite on some targets).
+template <typename S>
+IkTarget<S> position_target(const Vec<S, 3>& position) {
+  return {position, Mat<S, 3, 3>::Identity(), false};
+}
+
 // A random configuration kept 0.05 rad inside the limits, and a start up to `spread` rad away
 // from it (clamped to the limits): a tracking controller's IK starts at the previous cycle's
 // answer. DLS is a local method; from far away it can end in a limit-bound local minimum, which
@@ -55,7 +62,7 @@ TEST(InverseKinematics, ReachesRandomReachablePositionsWithinLimits) {
     ASSERT_EQ(forward_kinematics(chain, truth, pose), Status::Ok);
     IkResult<double, 7> result;
     const Status status =
-        solve_ik(chain, IkTarget<double>{pose.translation, {}, false}, start, options, result);
+        solve_ik(chain, position_target<double>(pose.translation), start, options, result);
     EXPECT_EQ(status, Status::Ok) << "trial " << trial << " error " << result.position_error;
     EXPECT_TRUE(within_limits(chain, result.q));
     RigidTransform<double> reached_pose;
@@ -97,7 +104,7 @@ TEST(InverseKinematics, FloatReachesWithinSinglePrecision) {
     RigidTransform<float> pose;
     ASSERT_EQ(forward_kinematics(chain, truth, pose), Status::Ok);
     IkResult<float, 7> result;
-    EXPECT_EQ(solve_ik(chain, IkTarget<float>{pose.translation, {}, false}, start, options, result),
+    EXPECT_EQ(solve_ik(chain, position_target<float>(pose.translation), start, options, result),
               Status::Ok)
         << "trial " << trial << " error " << result.position_error;
     EXPECT_TRUE(within_limits(chain, result.q));
@@ -112,7 +119,7 @@ TEST(InverseKinematics, ReportsUnreachableTargetsWithoutNaN) {
   for (const Vec<double, 3>& far : {Vec<double, 3>(3.0, 2.0, 1.0), Vec<double, 3>(0.2, 0.0, -2.0),
                                     Vec<double, 3>(-4.0, -4.0, 4.0)}) {
     IkResult<double, 7> result;
-    EXPECT_EQ(solve_ik(chain, IkTarget<double>{far, {}, false}, start, options, result),
+    EXPECT_EQ(solve_ik(chain, position_target<double>(far), start, options, result),
               Status::Unreachable);
     EXPECT_TRUE(result.q.allFinite());
     EXPECT_TRUE(within_limits(chain, result.q));
@@ -132,13 +139,13 @@ TEST(InverseKinematics, RefusesNonFiniteInput) {
   result.q.setConstant(0.123);
   const Vec<double, 3> nan(std::numeric_limits<double>::quiet_NaN(), 0, 0);
   EXPECT_EQ(
-      solve_ik(chain, IkTarget<double>{nan, {}, false}, Joints<double>::Zero().eval(), {}, result),
+      solve_ik(chain, position_target<double>(nan), Joints<double>::Zero().eval(), {}, result),
       Status::NonFinite);
   EXPECT_TRUE(result.q.isConstant(0.123));  // untouched
   Joints<double> bad_start = Joints<double>::Zero();
   bad_start[2] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(solve_ik(chain, IkTarget<double>{Vec<double, 3>(0.5, 0.3, 1.0), {}, false}, bad_start,
-                     {}, result),
+  EXPECT_EQ(solve_ik(chain, position_target<double>(Vec<double, 3>(0.5, 0.3, 1.0)), bad_start, {},
+                     result),
             Status::NonFinite);
 }
 
@@ -159,11 +166,10 @@ TEST(InverseKinematics, PostureActsInTheNullSpace) {
     with_posture.posture = with_posture.posture.cwiseMin(chain.upper).cwiseMax(chain.lower);
     IkResult<double, 7> a;
     IkResult<double, 7> b;
-    ASSERT_EQ(solve_ik(chain, IkTarget<double>{pose.translation, {}, false}, start, plain, a),
+    ASSERT_EQ(solve_ik(chain, position_target<double>(pose.translation), start, plain, a),
               Status::Ok);
-    ASSERT_EQ(
-        solve_ik(chain, IkTarget<double>{pose.translation, {}, false}, start, with_posture, b),
-        Status::Ok);
+    ASSERT_EQ(solve_ik(chain, position_target<double>(pose.translation), start, with_posture, b),
+              Status::Ok);
     closer += (b.q - with_posture.posture).norm() < (a.q - with_posture.posture).norm() ? 1 : 0;
   }
   EXPECT_GE(closer, 45);

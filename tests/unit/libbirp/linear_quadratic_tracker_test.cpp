@@ -33,10 +33,11 @@ struct RandomProblem {
   RandomProblem(Rng& rng, std::size_t horizon) {
     constexpr std::array<double, 4> kTimeSteps{0.002, 0.01, 0.04, 0.1};
     constexpr std::array<double, 3> kControlCosts{1e-3, 1e-1, 1.0};
-    dt = kTimeSteps[rng() % kTimeSteps.size()];
+    dt = kTimeSteps[testing::random_index(rng, kTimeSteps.size())];
     EXPECT_EQ((make_double_integrator<double, D>(dt, system)), Status::Ok);
     if (rng() % 2 == 0) {
-      R = kControlCosts[rng() % kControlCosts.size()] * Mat<double, D, D>::Identity();
+      R = kControlCosts[testing::random_index(rng, kControlCosts.size())] *
+          Mat<double, D, D>::Identity();
     } else {
       R = testing::random_spd<double, D>(rng, 1e-3, 1.0);
     }

@@ -173,9 +173,9 @@ TYPED_TEST(NoAllocation, KinematicsAndInverseKinematics) {
   EXPECT_EQ(
       solve_ik(chain, IkTarget<S>{pose.translation, pose.rotation, true}, start, options, result),
       Status::Ok);
-  EXPECT_EQ(
-      solve_ik(chain, IkTarget<S>{Vec<S, 3>::Constant(S(5)), {}, false}, start, options, result),
-      Status::Unreachable);
+  EXPECT_EQ(solve_ik(chain, IkTarget<S>{Vec<S, 3>::Constant(S(5)), Mat<S, 3, 3>::Identity(), false},
+                     start, options, result),
+            Status::Unreachable);
   EXPECT_EQ(scope.allocations(), 0U);
 }
 
