@@ -1,4 +1,13 @@
-find_package(GTest REQUIRED)
+# Cross builds check their own toolchain; bare-metal builds have only the emulated-MCU images.
+if(CMAKE_CROSSCOMPILING)
+  add_subdirectory(toolchain)
+endif()
+if(NOT BIRP_HOSTED)
+  add_subdirectory(mcu)
+  return()
+endif()
+
+include(BirpGoogleTest)
 find_package(nlohmann_json 3.10 REQUIRED)
 include(GoogleTest)
 

@@ -1,0 +1,39 @@
+# Images for QEMU's MPS2 boards (mps2.ld): libbirp's core checks, the CURI default configuration's
+# footprint, and a baseline holding everything of the footprint but libbirp. ctest runs images
+# through the toolchain's CMAKE_CROSSCOMPILING_EMULATOR (qemu-system-arm with semihosting).
+
+# The reset path, linked into every image; --undefined pulls the vector table out of the archive.
+add_library(birp_mcu_runtime STATIC startup.cpp semihosting.cpp console.cpp)
+target_link_libraries(birp_mcu_runtime PRIVATE birp_warnings)
+set(linker_script ${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld)
+target_link_options(birp_mcu_runtime INTERFACE -nostartfiles -T ${linker_script}
+                    -Wl,--undefined=birp_vector_table)
+set_property(TARGET birp_mcu_runtime APPEND PROPERTY INTERFACE_LINK_DEPENDS ${linker_script})
+
+function(birp_mcu_image name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES SUFFIX .elf)
+  target_link_libraries(${name} PRIVATE birp::birp birp_mcu_runtime birp_warnings)
+  target_link_options(${name} PRIVATE -Wl,-Map=$<TARGET_FILE:${name}>.map)
+endfunction()
+
+birp_mcu_image(birp_mcu_checks checks_main.cpp check.cpp product_of_experts_check.cpp
+               tracking_check.cpp inverse_kinematics_check.cpp)
+target_include_directories(birp_mcu_checks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+add_test(NAME mcu.checks COMMAND birp_mcu_checks)
+
+birp_mcu_image(birp_mcu_baseline baseline_main.cpp)
+birp_mcu_image(birp_mcu_footprint footprint_main.cpp)
+add_dependencies(birp_mcu_footprint birp_mcu_baseline)
+string(REGEX REPLACE "nm$" "size" size_tool "${CMAKE_NM}")
+add_custom_command(TARGET birp_mcu_footprint POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DSIZE=${size_tool} -DIMAGE=$<TARGET_FILE:birp_mcu_footprint>
+          -DBASELINE=$<TARGET_FILE:birp_mcu_baseline> -P ${CMAKE_CURRENT_SOURCE_DIR}/print_sizes.cmake
+  VERBATIM)
+add_test(NAME mcu.footprint COMMAND birp_mcu_footprint)
+add_test(NAME mcu.footprint.no_heap_no_exceptions
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=$<TARGET_FILE:birp_mcu_footprint>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.cmake)
+
+set_tests_properties(mcu.checks mcu.footprint mcu.footprint.no_heap_no_exceptions
+                     PROPERTIES LABELS mcu TIMEOUT 300)

@@ -1,0 +1,16 @@
+#pragma once
+
+#include "check.hpp"
+
+// libbirp's core checks, each instantiated for float and double (in its own file).
+
+namespace birp::mcu {
+
+template <typename S>
+void check_product_of_experts(Checker& checker);
+template <typename S>
+void check_tracking(Checker& checker);
+template <typename S>
+void check_inverse_kinematics(Checker& checker);
+
+}  // namespace birp::mcu
