@@ -19,3 +19,8 @@ require_packages() {
 
 # What every build of the project needs on a Debian 12 host.
 BIRP_BUILD_PACKAGES=(cmake make g++ libeigen3-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev)
+
+# Cross builds and their emulators (toolchains/, tests/mcu/): ARM Linux and Cortex-M compilers,
+# GoogleTest's sources (cross builds compile them), qemu-user and qemu-system-arm.
+BIRP_CROSS_PACKAGES=(googletest g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi
+                     libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi qemu-user qemu-system-arm)

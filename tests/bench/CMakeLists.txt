@@ -8,4 +8,5 @@ function(birp_benchmark name)
                                         birp_warnings)
 endfunction()
 
-birp_benchmark(libbirp_bench product_of_experts_bench.cpp linear_quadratic_tracker_bench.cpp)
+birp_benchmark(libbirp_bench product_of_experts_bench.cpp linear_quadratic_tracker_bench.cpp
+               inverse_kinematics_bench.cpp)

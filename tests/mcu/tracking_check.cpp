@@ -106,16 +106,23 @@ Riccati<S, kHorizon> g_full_riccati;
 
 template <typename S>
 [[nodiscard]] double tolerance() {
-  return std::is_same_v<S, float> ? 2e-3 : 1e-9;
+  return std::is_same_v<S, float> ? 1e-4 : 1e-10;
+}
+
+// A new random problem, solved by libbirp; false (and reported) when a call fails.
+template <typename S, int T>
+[[nodiscard]] bool solve_new_problem(Checker& checker, testing::Rng& rng, Problem<T>& p,
+                                     Riccati<S, T>& riccati) {
+  make_problem(rng, p);
+  return checker.status("factorize", riccati.factorize(p), Status::Ok) &&
+         checker.status("targets and roll-out", riccati.solve(p), Status::Ok);
 }
 
 template <typename S>
 void check_against_batch(Checker& checker, testing::Rng& rng) {
   auto& p = g_batch_problem;
   auto& riccati = g_batch_riccati<S>;
-  make_problem(rng, p);
-  if (!checker.status("batch horizon: factorize", riccati.factorize(p), Status::Ok)) return;
-  if (!checker.status("batch horizon: targets and roll-out", riccati.solve(p), Status::Ok)) return;
+  if (!solve_new_problem(checker, rng, p, riccati)) return;
   std::array<Vec<double, Nu>, kSlots<kBatchStates - 1>> u;
   solve_batch(p, u);
   double difference = 0.0;
@@ -125,7 +132,7 @@ void check_against_batch(Checker& checker, testing::Rng& rng) {
         difference, (riccati.controls[s].template cast<double>() - u[s]).cwiseAbs().maxCoeff());
     scale = std::max(scale, u[s].cwiseAbs().maxCoeff());
   }
-  checker.at_most("batch horizon: controls versus the dense solution", difference / scale,
+  checker.at_most("10 states: controls versus the dense solution", difference / scale,
                   tolerance<S>());
 }
 
@@ -156,9 +163,7 @@ template <typename S>
 void check_full_horizon(Checker& checker, testing::Rng& rng) {
   auto& p = g_full_problem;
   auto& riccati = g_full_riccati<S>;
-  make_problem(rng, p);
-  if (!checker.status("N = 100: factorize", riccati.factorize(p), Status::Ok)) return;
-  if (!checker.status("N = 100: targets and roll-out", riccati.solve(p), Status::Ok)) return;
+  if (!solve_new_problem(checker, rng, p, riccati)) return;
   checker.at_most("N = 100: gradient of the cost", stationarity(p, riccati), tolerance<S>());
   // New targets with the cached quadratic part (the runtime's linear pass).
   retarget(rng, p);
