@@ -27,6 +27,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(libbirp)
 
+if(BIRP_HOSTED)
+  add_subdirectory(offline)
+endif()
+
 if(BIRP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,1 +1,4 @@
 add_subdirectory(libbirp)
+if(BIRP_HOSTED)
+  add_subdirectory(offline)
+endif()

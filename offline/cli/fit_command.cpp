@@ -1,0 +1,164 @@
+#include <cstdio>
+#include <iostream>
+#include <offline/atomic_file.hpp>
+#include <offline/demonstration_file.hpp>
+#include <offline/model_blob_writer.hpp>
+#include <offline/model_fitting.hpp>
+#include <offline/text_fields.hpp>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "model_file.hpp"
+#include "progress.hpp"
+
+namespace birp::cli {
+
+namespace {
+
+template <int D>
+void fit_and_write(const offline::DemonstrationSet& set, const offline::FrameLayout& layout,
+                   const offline::FitOptions& options, const std::string& output) {
+  Progress progress;
+  offline::FitOptions fit = options;
+  fit.progress = [&](const char* model, int iteration, double ll) {
+    std::array<char, 96> line{};
+    std::snprintf(line.data(), line.size(), "  %-8s EM iteration %4d  log-likelihood %.6g", model,
+                  iteration, ll);
+    progress.update(line.data());
+  };
+  offline::OfflineModel<D> model;
+  offline::FitReport report;
+  if (const Status s = offline::fit_bimanual_model<D>(set, layout, fit, model, report); !is_ok(s)) {
+    throw std::runtime_error(std::string("fitting failed: ") + to_string(s));
+  }
+  const char* names[] = {"left", "right", "relative"};
+  for (std::size_t role = 0; role < (model.has_relative_model ? 3U : 2U); ++role) {
+    const offline::EmReport& em = report.em[role];
+    std::array<char, 160> line{};
+    std::snprintf(line.data(), line.size(), "  %-8s %s after %d EM iterations, log-likelihood %.6g",
+                  names[role], em.converged ? "converged" : "NOT converged (iteration cap)",
+                  em.iterations(), em.log_likelihood.back());
+    progress.done(line.data());
+  }
+  std::vector<std::byte> blob;
+  if (const Status s = offline::write_model_blob(model, blob); !is_ok(s)) {
+    throw std::runtime_error(std::string("cannot encode the model: ") + to_string(s));
+  }
+  // Read back through the robot's validator before anything is written.
+  (void)load_model<D>(ModelFile{blob, D}, "the fitted model");
+  offline::write_bytes_atomically(output, blob);
+}
+
+}  // namespace
+
+int fit_command(std::span<char* const> arguments) {
+  const offline::FitOptions defaults;
+  const auto text = [](double v) { return offline::format_number(v); };
+  Arguments args(
+      "birp fit DEMOS -o MODEL.birp [--coordination none|repr|ctrl|all] [options]",
+      "Fits one TP-GMM per arm (and, for ctrl and all, one of the relative motion\n"
+      "x_left - x_right) by EM in the log domain, and writes the model blob\n"
+      "(docs/model-blob.md) and a task file of the demonstrations' mean task beside it\n"
+      "(MODEL.task.json, the template for birp generate --task). Frames: start, end,\n"
+      "relative, OBJECT or OBJECT@end (an object at the demonstrations' end); relative-motion\n"
+      "frames: relative_start, relative_end, OBJECT, OBJECT@end.",
+      {{"--output", "MODEL", "model blob to write", "", "-o"},
+       {"--coordination", "METHOD", "none, repr, ctrl or all", "repr"},
+       {"--frames", "LIST", "frames of both arms", "start,end"},
+       {"--left-frames", "LIST", "frames of the left arm (overrides --frames)"},
+       {"--right-frames", "LIST", "frames of the right arm (overrides --frames)"},
+       {"--relative-frames", "LIST", "frames of the relative-motion model",
+        "relative_start,relative_end"},
+       {"--components", "K", "Gaussian components per model",
+        std::to_string(defaults.em.components)},
+       {"--samples", "T", "phase samples each demonstration is resampled to",
+        std::to_string(defaults.samples)},
+       {"--regularizer", "L", "added to every covariance in every M-step",
+        text(defaults.em.regularizer)},
+       {"--tolerance", "E", "EM stops when the log-likelihood changes by less (relative)",
+        text(defaults.em.tolerance)},
+       {"--max-iterations", "N", "EM iteration cap", std::to_string(defaults.em.max_iterations)},
+       {"--sigma-repr", "S", "weight of the relative frame in the product of experts",
+        text(offline::kDefaultSigmaRepr)},
+       {"--sigma-ctrl", "S", "weight of the relative-motion cost in the controller",
+        text(defaults.tracking.sigma_ctrl)},
+       {"--control-cost", "R", "R = r I on accelerations", text(defaults.tracking.control_cost)},
+       {"--min-precision", "Q", "floor of the tracking precision's eigenvalues",
+        text(defaults.tracking.min_precision)},
+       {"--max-precision", "Q", "ceiling of the tracking precision's eigenvalues",
+        text(defaults.tracking.max_precision)},
+       {"--label", "TEXT", "label stored in the blob (printable ASCII, < 40 characters)"},
+       {"--task-out", "FILE", "where to write the mean task (default MODEL.task.json)"}},
+      1, 1);
+  if (!args.parse(arguments)) return 0;
+  if (!args.given("--output")) throw UsageError("--output is required");
+  const offline::DemonstrationSet set = offline::read_demonstrations(args.positionals()[0]);
+  const offline::Coordination coordination =
+      offline::parse_coordination(args.value("--coordination"));
+  const std::string frames = args.value("--frames");
+  const offline::FrameLayout layout = offline::make_frame_layout(
+      args.given("--left-frames") ? args.value("--left-frames") : frames,
+      args.given("--right-frames") ? args.value("--right-frames") : frames,
+      args.value("--relative-frames"), coordination, args.number("--sigma-repr"), set);
+
+  offline::FitOptions options;
+  options.em.components = args.integer("--components");
+  options.em.regularizer = args.number("--regularizer");
+  options.em.tolerance = args.number("--tolerance");
+  options.em.max_iterations = args.integer("--max-iterations");
+  options.samples = args.integer("--samples");
+  options.tracking.control_cost = args.number("--control-cost");
+  options.tracking.sigma_ctrl = args.number("--sigma-ctrl");
+  options.tracking.min_precision = args.number("--min-precision");
+  options.tracking.max_precision = args.number("--max-precision");
+  options.label = args.given("--label") ? args.value("--label")
+                                        : "birp fit " + args.value("--coordination") +
+                                              " K=" + args.value("--components");
+  if (options.em.components < 1 || options.em.components > offline::kMaxComponents) {
+    throw UsageError("--components must be in [1, " + std::to_string(offline::kMaxComponents) +
+                     "]");
+  }
+  if (options.label.size() >= BimanualModel<double, 2, 1, 1>::kLabelSize) {
+    throw UsageError("--label is longer than 39 characters");
+  }
+
+  std::cerr << set.demos.size() << " demonstrations, " << set.dimension << "-D, "
+            << options.em.components << " components\n";
+  const char* names[] = {"left", "right"};
+  std::size_t largest = layout.relative.size();
+  for (std::size_t h = 0; h < 2; ++h) {
+    std::string list;
+    for (const ModelFrame<double>& f : layout.arm[h])
+      list += (list.empty() ? "" : ", ") + offline::describe(f, layout.objects);
+    std::cerr << "  " << names[h] << " frames: " << list << "\n";
+    largest = std::max(largest, layout.arm[h].size());
+  }
+  if (!layout.relative.empty()) {
+    std::string list;
+    for (const ModelFrame<double>& f : layout.relative)
+      list += (list.empty() ? "" : ", ") + offline::describe(f, layout.objects);
+    std::cerr << "  relative-motion model frames: " << list << "\n";
+  }
+  if (options.em.components > offline::kRuntimeComponents ||
+      largest > static_cast<std::size_t>(offline::kRuntimeFrames)) {
+    std::cerr << "warning: " << options.em.components << " components and " << largest
+              << " frames exceed the runtime's default capacity (K <= "
+              << offline::kRuntimeComponents << ", P <= " << offline::kRuntimeFrames
+              << "): its default build will refuse this model\n";
+  }
+  const std::string output = args.value("--output");
+  if (set.dimension == 2) {
+    fit_and_write<2>(set, layout, options, output);
+  } else {
+    fit_and_write<3>(set, layout, options, output);
+  }
+  const std::string task_out =
+      args.given("--task-out")
+          ? args.value("--task-out")
+          : std::filesystem::path(output).replace_extension(".task.json").string();
+  offline::write_task(offline::mean_task(set, layout.objects), task_out);
+  std::cerr << "wrote " << output << " and " << task_out << "\n";
+  return 0;
+}
+
+}  // namespace birp::cli

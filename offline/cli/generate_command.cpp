@@ -1,0 +1,140 @@
+#include <cstdio>
+#include <iostream>
+#include <offline/demonstration_file.hpp>
+#include <offline/motion_generation.hpp>
+#include <offline/motion_metrics.hpp>
+#include <offline/task.hpp>
+#include <offline/text_fields.hpp>
+#include <offline/trajectory_file.hpp>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "model_file.hpp"
+
+namespace birp::cli {
+
+namespace {
+
+Arm parse_arm(const std::string& name, const std::string& option) {
+  if (name == "left") return Arm::Left;
+  if (name == "right") return Arm::Right;
+  throw UsageError(option + ": '" + name + "' (left or right)");
+}
+
+template <int D>
+int generate(const Arguments& args, const ModelFile& file, const std::string& source) {
+  const offline::OfflineModel<D> model = load_model<D>(file, source);
+  offline::Task task;
+  if (args.given("--task")) {
+    task = offline::read_task(args.value("--task"));
+  } else {
+    task.dimension = D;
+    for (const char* option : {"--start-left", "--start-right", "--end-left", "--end-right"}) {
+      if (!args.given(option)) throw UsageError("give --task FILE, or all of the starts and ends");
+    }
+  }
+  const std::array<std::array<const char*, 2>, 2> options{
+      {{"--start-left", "--start-right"}, {"--end-left", "--end-right"}}};
+  for (std::size_t h = 0; h < 2; ++h) {
+    for (std::size_t which = 0; which < 2; ++which) {
+      const char* option = options[which][h];
+      if (!args.given(option)) continue;
+      const std::vector<double> v =
+          offline::parse_numbers(args.value(option), static_cast<std::size_t>(D), option);
+      (which == 0 ? task.start : task.end)[h] = Eigen::Map<const Eigen::VectorXd>(v.data(), D);
+    }
+  }
+  offline::GenerationOptions generation;
+  generation.mode = args.given("--mode") ? offline::parse_generation_mode(args.value("--mode"))
+                                         : offline::default_mode(model);
+  generation.leader = parse_arm(args.value("--leader"), "--leader");
+  generation.tolerance = args.number("--tolerance");
+  generation.max_iterations = args.integer("--max-iterations");
+  std::vector<Vec<double, 2 * D>> leader;
+  if (args.given("--leader-trajectory")) {
+    if (generation.mode != offline::GenerationMode::LeaderFollower) {
+      throw UsageError("--leader-trajectory needs --mode leader-follower");
+    }
+    const offline::Trajectory trajectory =
+        offline::read_leader_trajectory(args.value("--leader-trajectory"), generation.leader, D);
+    const Eigen::MatrixXd states =
+        offline::leader_states(trajectory, model.timing.time_step, model.timing.phase_samples);
+    for (Eigen::Index t = 0; t < states.cols(); ++t)
+      leader.emplace_back(states.col(t));
+    task.start[index(generation.leader)] = trajectory.position.col(0);
+  }
+  offline::GeneratedMotion<D> motion;
+  if (const Status s = offline::generate_motion<D>(model, offline::to_task_parameters<D>(task),
+                                                   generation, leader, motion);
+      !is_ok(s)) {
+    throw std::runtime_error(
+        std::string("generation (") + offline::to_string(generation.mode) +
+        ") failed: " + to_string(s) +
+        (s == Status::InvalidArgument ? " (does the model support this mode and task?)" : ""));
+  }
+  std::cerr << "mode " << offline::to_string(generation.mode) << ": " << motion.states[0].size()
+            << " steps of " << motion.time_step << " s";
+  if (generation.mode == offline::GenerationMode::Synergistic ||
+      generation.mode == offline::GenerationMode::All) {
+    std::cerr << ", " << motion.iterations << " iterations, residual "
+              << offline::format_number(motion.residual)
+              << (motion.converged ? " (converged)" : " (NOT converged: iteration cap)");
+  }
+  std::cerr << "\n";
+  const std::array<Eigen::MatrixXd, 2> generated{offline::positions(motion, Arm::Left),
+                                                 offline::positions(motion, Arm::Right)};
+  const Eigen::Index last = generated[0].cols() - 1;
+  std::cerr << "final gap between the hands "
+            << (generated[0].col(last) - generated[1].col(last)).norm() << "\n";
+  offline::write_demonstrations(offline::as_demonstrations(generated, motion.time_step),
+                                args.value("--output"));
+  if (args.given("--leader-csv")) {
+    const Arm arm = args.given("--leader-csv-arm")
+                        ? parse_arm(args.value("--leader-csv-arm"), "--leader-csv-arm")
+                        : generation.leader;
+    offline::Trajectory trajectory;
+    trajectory.position = generated[index(arm)];
+    for (Eigen::Index t = 0; t <= last; ++t)
+      trajectory.time.push_back(static_cast<double>(t) * motion.time_step);
+    offline::write_leader_csv(trajectory, args.value("--leader-csv"));
+  }
+  return motion.converged ? 0 : 3;
+}
+
+}  // namespace
+
+int generate_command(std::span<char* const> arguments) {
+  const offline::GenerationOptions defaults;
+  Arguments args(
+      "birp generate MODEL.birp (--task TASK.json | --start-left ... --end-right ...) -o OUT",
+      "Generates both arms' motions for a new task (the task file birp fit wrote is a template;\n"
+      "the options below override it) with libbirp's PhaseReference and Riccati tracking, from\n"
+      "rest at the new starts. Modes: independent, leader-follower (--leader; the leader's\n"
+      "motion is --leader-trajectory, or generated from its fixed frames), synergistic\n"
+      "(iterated to --tolerance), coordinated, all; the default follows the model. Writes\n"
+      "the canonical format; --leader-csv also writes one arm as birp-leader's CSV\n"
+      "(time,x,y,z,qx,qy,qz,qw). Exit status 3 when the iteration cap stopped it.",
+      {{"--task", "FILE", "task parameters (JSON, docs/demonstrations.md)"},
+       {"--start-left", "X,Y[,Z]", "the left hand's start"},
+       {"--start-right", "X,Y[,Z]", "the right hand's start"},
+       {"--end-left", "X,Y[,Z]", "the left hand's end"},
+       {"--end-right", "X,Y[,Z]", "the right hand's end"},
+       {"--mode", "MODE", "independent, leader-follower, synergistic, coordinated or all"},
+       {"--leader", "ARM", "the leading arm in leader-follower mode", "left"},
+       {"--leader-trajectory", "FILE", "the leader's motion (leader CSV or demonstrations)"},
+       {"--tolerance", "E", "synergistic/all: largest position change to stop at",
+        offline::format_number(defaults.tolerance)},
+       {"--max-iterations", "N", "synergistic/all: iteration cap",
+        std::to_string(defaults.max_iterations)},
+       {"--output", "OUT", "generated motions (.csv or .npy)", "", "-o"},
+       {"--leader-csv", "FILE", "also write one arm's motion as a leader CSV"},
+       {"--leader-csv-arm", "ARM", "the arm --leader-csv writes (default: --leader)"}},
+      1, 1);
+  if (!args.parse(arguments)) return 0;
+  if (!args.given("--output")) throw UsageError("--output is required");
+  const std::string source = args.positionals()[0];
+  const ModelFile file = read_model_file(source);
+  return file.dimension == 2 ? generate<2>(args, file, source) : generate<3>(args, file, source);
+}
+
+}  // namespace birp::cli

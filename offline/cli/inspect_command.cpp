@@ -1,0 +1,91 @@
+#include <cstdio>
+#include <iostream>
+#include <offline/frame_layout.hpp>
+#include <string>
+
+#include <birp/crc32.hpp>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "model_file.hpp"
+
+namespace birp::cli {
+
+namespace {
+
+void print_vector(const char* name, const Eigen::VectorXd& v) {
+  std::printf("%s [", name);
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    std::printf("%s%.4g", i == 0 ? "" : ", ", v[i]);
+  std::printf("]");
+}
+
+template <int D>
+void print_section(const char* role, const offline::OfflinePhaseModel<D>& m, bool components) {
+  std::printf("%s: %zu components, %zu frames\n", role, m.components, m.frames);
+  for (std::size_t j = 0; j < m.frames; ++j)
+    std::printf("  frame %zu: %s\n", j, offline::describe(m.frame[j], {}).c_str());
+  if (!components) return;
+  for (std::size_t k = 0; k < m.components; ++k) {
+    const auto& c = m.component[k];
+    std::printf("  component %zu: prior %.4f, phase mean %.4f, phase std %.4f\n", k, c.prior,
+                c.phase_mean, std::sqrt(c.phase_variance));
+    for (std::size_t j = 0; j < m.frames; ++j) {
+      const auto& conditional = c.in_frame[j];
+      std::printf("    frame %zu: ", j);
+      print_vector("position at the phase mean",
+                   conditional.mean_at(c.phase_mean).template head<D>());
+      print_vector(", std", conditional.covariance.diagonal().template head<D>().cwiseSqrt());
+      std::printf("\n");
+    }
+  }
+}
+
+template <int D>
+int inspect(const ModelFile& file, const std::string& source, bool components) {
+  const offline::OfflineModel<D> model = load_model<D>(file, source);
+  const std::string label(model.label.data());
+  std::printf("%s: valid birp model blob, format %u.%u, %zu bytes, CRC-32 %08x\n", source.c_str(),
+              blob::kVersionMajor, blob::kVersionMinor, file.bytes.size(),
+              crc32(std::span<const std::byte>(file.bytes).first(file.bytes.size() - 4)));
+  std::printf("label: \"%s\"\nposition dimension D = %d (state 2D = %d)\n", label.c_str(), D,
+              2 * D);
+  std::printf("timing: duration %.4f s, %u phase samples, time step %.6f s\n",
+              model.timing.duration, model.timing.phase_samples, model.timing.time_step);
+  std::printf("tracking: control cost %.4g, sigma_ctrl %.4g, precision bounds [%.4g, %.4g]\n",
+              model.tracking.control_cost, model.tracking.sigma_ctrl, model.tracking.min_precision,
+              model.tracking.max_precision);
+  print_section<D>("left arm", model.arm[0], components);
+  print_section<D>("right arm", model.arm[1], components);
+  if (model.has_relative_model) print_section<D>("relative motion", model.relative, components);
+  std::size_t k = model.relative.components;
+  std::size_t p = model.relative.frames;
+  for (const auto& arm : model.arm) {
+    k = std::max(k, arm.components);
+    p = std::max(p, arm.frames);
+  }
+  const bool fits = k <= static_cast<std::size_t>(offline::kRuntimeComponents) &&
+                    p <= static_cast<std::size_t>(offline::kRuntimeFrames);
+  std::printf("runtime default capacity (K <= %d, P <= %d): %s\n", offline::kRuntimeComponents,
+              offline::kRuntimeFrames, fits ? "fits" : "EXCEEDED");
+  return 0;
+}
+
+}  // namespace
+
+int inspect_command(std::span<char* const> arguments) {
+  Arguments args("birp inspect MODEL.birp [--components]",
+                 "Validates a model blob with the runtime's validator (libbirp read_model_blob)\n"
+                 "and prints its header, frames and, with --components, every component. Exit\n"
+                 "status 1 and the reason (field, byte offset, section) if it is refused.",
+                 {{"--components", "", "print every component's prior, phase and positions"}}, 1,
+                 1);
+  if (!args.parse(arguments)) return 0;
+  const std::string source = args.positionals()[0];
+  const ModelFile file = read_model_file(source);
+  const bool components = args.given("--components");
+  return file.dimension == 2 ? inspect<2>(file, source, components)
+                             : inspect<3>(file, source, components);
+}
+
+}  // namespace birp::cli

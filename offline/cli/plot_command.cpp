@@ -1,0 +1,115 @@
+#include <filesystem>
+#include <iostream>
+#include <offline/atomic_file.hpp>
+#include <offline/demonstration_file.hpp>
+#include <offline/model_figures.hpp>
+#include <offline/task.hpp>
+#include <offline/text_fields.hpp>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+#include "model_file.hpp"
+
+namespace birp::cli {
+
+namespace {
+
+// The task file's object names in model order ("box", "box@end").
+std::vector<offline::ObjectSpec> object_specs(const offline::Task& task) {
+  std::vector<offline::ObjectSpec> out;
+  for (const offline::TaskObject& o : task.objects) {
+    const std::size_t at = o.name.find("@end");
+    out.push_back({o.name.substr(0, at), at != std::string::npos});
+  }
+  return out;
+}
+
+template <int D>
+void add_frame_panels(const ModelFile& file, const std::string& source,
+                      const offline::DemonstrationSet& demos,
+                      const std::vector<offline::ObjectSpec>& objects, offline::Figure& figure) {
+  const offline::OfflineModel<D> model = load_model<D>(file, source);
+  for (offline::FigurePanel& p : offline::frame_panels<D>(model, demos, objects))
+    figure.panels.push_back(std::move(p));
+}
+
+offline::MotionPair motion_of(const std::string& path) {
+  const offline::DemonstrationSet set = offline::read_demonstrations(path);
+  return {{set.demos.front().arm[0].position, set.demos.front().arm[1].position}};
+}
+
+}  // namespace
+
+int plot_command(std::span<char* const> arguments) {
+  Arguments args(
+      "birp plot [--demos FILE] [--model MODEL.birp] [--motion FILE [--baseline FILE]] -o OUT.svg",
+      "Draws an SVG figure in the paper's Fig. 3 style: the demonstrations, the model's\n"
+      "Gaussians in each of its frames (one-standard-deviation ellipses over the\n"
+      "demonstrations seen from that frame; needs --demos), and a generated motion beside a\n"
+      "baseline (e.g. without coordination) in light colours. 3-D data is drawn in an oblique\n"
+      "view.",
+      {{"--demos", "FILE", "demonstrations (.csv or .npy)"},
+       {"--model", "FILE", "model blob"},
+       {"--task", "FILE", "the model's task file, for its object names (default MODEL.task.json)"},
+       {"--motion", "FILE", "a generated motion (birp generate's output)"},
+       {"--baseline", "FILE", "another motion, drawn light"},
+       {"--meet", "X,Y[,Z]", "a point to mark on the motion (e.g. the meeting point)"},
+       {"--title", "TEXT", "figure title", "birp"},
+       {"--output", "OUT", "SVG file to write", "", "-o"}},
+      0, 0);
+  if (!args.parse(arguments)) return 0;
+  if (!args.given("--output")) throw UsageError("--output is required");
+  if (!args.given("--demos") && !args.given("--motion")) {
+    throw UsageError("nothing to draw: give --demos and/or --motion");
+  }
+  if (args.given("--model") && !args.given("--demos")) {
+    throw UsageError("--model is drawn over the demonstrations: give --demos too");
+  }
+  offline::Figure figure;
+  figure.title = args.value("--title");
+  figure.legend = {{"left", offline::kLeftColor, 1.0}, {"right", offline::kRightColor, 1.0}};
+  if (args.given("--demos")) {
+    const offline::DemonstrationSet demos = offline::read_demonstrations(args.value("--demos"));
+    figure.panels.push_back(offline::demonstrations_panel(demos, "demonstrations"));
+    if (args.given("--model")) {
+      const std::string source = args.value("--model");
+      std::filesystem::path task_path =
+          args.given("--task") ? std::filesystem::path(args.value("--task"))
+                               : std::filesystem::path(source).replace_extension(".task.json");
+      std::vector<offline::ObjectSpec> objects;
+      if (std::filesystem::exists(task_path)) objects = object_specs(offline::read_task(task_path));
+      const ModelFile file = read_model_file(source);
+      if (file.dimension != demos.dimension) {
+        throw std::runtime_error(source + ": a " + std::to_string(file.dimension) +
+                                 "-D model for " + std::to_string(demos.dimension) +
+                                 "-D demonstrations");
+      }
+      if (file.dimension == 2) {
+        add_frame_panels<2>(file, source, demos, objects, figure);
+      } else {
+        add_frame_panels<3>(file, source, demos, objects, figure);
+      }
+    }
+  }
+  if (args.given("--motion")) {
+    const offline::MotionPair motion = motion_of(args.value("--motion"));
+    offline::MotionPair baseline;
+    if (args.given("--baseline")) baseline = motion_of(args.value("--baseline"));
+    Eigen::VectorXd meet;
+    if (args.given("--meet")) {
+      const std::vector<double> v = offline::parse_numbers(
+          args.value("--meet"), static_cast<std::size_t>(motion.positions[0].rows()), "--meet");
+      meet = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+    }
+    figure.panels.push_back(offline::motion_panel(
+        args.given("--baseline") ? "motion (light: baseline)" : "motion", motion,
+        args.given("--baseline") ? &baseline : nullptr, args.given("--meet") ? &meet : nullptr));
+  }
+  figure.columns = 4;
+  const std::string svg = offline::render_svg(figure);
+  offline::write_file_atomically(args.value("--output"), [&](std::ostream& o) { o << svg; });
+  std::cerr << "wrote " << args.value("--output") << " (" << figure.panels.size() << " panels)\n";
+  return 0;
+}
+
+}  // namespace birp::cli

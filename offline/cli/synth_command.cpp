@@ -1,0 +1,40 @@
+#include <iostream>
+#include <offline/demonstration_file.hpp>
+#include <offline/synthetic_demonstrations.hpp>
+
+#include "arguments.hpp"
+#include "commands.hpp"
+
+namespace birp::cli {
+
+int synth_command(std::span<char* const> arguments) {
+  Arguments args("birp synth bezier2d|bezier3d|pouring|box [--demos N] [--seed S] -o OUT",
+                 "Writes synthetic demonstrations (docs/demonstrations.md): the paper's Bezier\n"
+                 "curves in 2-D or 3-D (method.md section 9), or the two real task types in\n"
+                 "CURI's workspace: pouring (leader-follower, object cup) and box carrying\n"
+                 "(synergistic, object box).",
+                 {{"--demos", "N", "demonstrations (pouring, box)", "6"},
+                  {"--seed", "S", "random seed (pouring, box)", "1"},
+                  {"--output", "OUT", "demonstrations to write (.csv or .npy)", "", "-o"}},
+                 1, 1);
+  if (!args.parse(arguments)) return 0;
+  if (!args.given("--output")) throw UsageError("--output is required");
+  const std::string& kind = args.positionals()[0];
+  const auto seed = static_cast<std::uint64_t>(args.integer("--seed"));
+  offline::DemonstrationSet set;
+  if (kind == "bezier2d" || kind == "bezier3d") {
+    set = offline::bezier_demonstrations(kind == "bezier2d" ? 2 : 3);
+  } else if (kind == "pouring") {
+    set = offline::pouring_demonstrations(args.integer("--demos"), seed);
+  } else if (kind == "box") {
+    set = offline::box_carrying_demonstrations(args.integer("--demos"), seed);
+  } else {
+    throw UsageError("unknown kind '" + kind + "' (bezier2d, bezier3d, pouring, box)");
+  }
+  offline::write_demonstrations(set, args.value("--output"));
+  std::cerr << "wrote " << set.demos.size() << " " << kind << " demonstration(s) to "
+            << args.value("--output") << "\n";
+  return 0;
+}
+
+}  // namespace birp::cli

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <vector>
+
+#include <birp/linear_quadratic_tracker.hpp>
+
+namespace birp::offline {
+
+// libbirp's Riccati tracker over a whole motion, with std::vector storage: the quadratic part
+// once per set of precisions, then a linear pass and a roll-out per target sequence.
+template <int Nx, int Nu>
+class HorizonTracker {
+ public:
+  using State = Vec<double, Nx>;
+
+  [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
+                                 const Mat<double, Nu, Nu>& R,
+                                 const std::vector<Mat<double, Nx, Nx>>& Q) {
+    if (Q.size() < 2) return Status::InvalidArgument;
+    system_ = system;
+    steps_.assign(Q.size() - 1, TrackerStep<double, Nx, Nu>{});
+    return factorize_tracking<double, Nx, Nu>(system, R, Q, steps_);
+  }
+
+  // The optimal states from x0 for the information targets q_t = Q_t r_t.
+  [[nodiscard]] Status solve(const std::vector<State>& q, const State& x0,
+                             std::vector<State>& states) {
+    if (const Status s = update_targets<double, Nx, Nu>(q, steps_); !is_ok(s)) return s;
+    states.resize(steps_.size() + 1);
+    return roll_out<double, Nx, Nu>(system_, x0, steps_, states, {});
+  }
+
+ private:
+  LinearSystem<double, Nx, Nu> system_;
+  std::vector<TrackerStep<double, Nx, Nu>> steps_;
+};
+
+}  // namespace birp::offline

@@ -1,0 +1,82 @@
+#pragma once
+
+#include <array>
+#include <offline/figure.hpp>
+#include <offline/model_fitting.hpp>
+#include <string>
+#include <vector>
+
+namespace birp::offline {
+
+// Building blocks of the paper's Fig. 3 style (demonstrations | the model in each frame |
+// generated motions with and without coordination).
+
+[[nodiscard]] FigurePanel demonstrations_panel(const DemonstrationSet& set,
+                                               const std::string& title);
+
+// Left and right positions (D x T each) in full colour, a baseline (no coordination) in light
+// colour when given, and an optional marker (the meeting point).
+struct MotionPair {
+  std::array<Eigen::MatrixXd, 2> positions;
+};
+[[nodiscard]] FigurePanel motion_panel(const std::string& title, const MotionPair& motion,
+                                       const MotionPair* baseline, const Eigen::VectorXd* meet);
+
+// The frames of a model's layout as fitted: which frames and objects (the layout `birp fit`
+// built), recovered from a model's frames and the task's object names.
+template <int D>
+[[nodiscard]] FrameLayout layout_of(const OfflineModel<D>& model,
+                                    const std::vector<ObjectSpec>& objects) {
+  FrameLayout layout;
+  for (std::size_t h = 0; h < 2; ++h) {
+    layout.arm[h].assign(model.arm[h].frame.begin(),
+                         model.arm[h].frame.begin() + static_cast<long>(model.arm[h].frames));
+  }
+  if (model.has_relative_model) {
+    layout.relative.assign(model.relative.frame.begin(),
+                           model.relative.frame.begin() + static_cast<long>(model.relative.frames));
+  }
+  layout.objects = objects;
+  return layout;
+}
+
+// One panel per arm and frame: the demonstrations observed in the frame and the components'
+// Gaussians there (position marginals of the joint over [s; zeta], recovered from the GMR form:
+// mean offset + slope mu_s, covariance Sigma + slope sigma_s^2 slope^T).
+template <int D>
+[[nodiscard]] std::vector<FigurePanel> frame_panels(const OfflineModel<D>& model,
+                                                    const DemonstrationSet& set,
+                                                    const std::vector<ObjectSpec>& objects) {
+  std::vector<FigurePanel> panels;
+  const FrameLayout layout = layout_of(model, objects);
+  const PhaseSamples samples = resample_demonstrations(set, model.timing.phase_samples);
+  constexpr std::array<const char*, 2> kArm{"left", "right"};
+  for (std::size_t h = 0; h < 2; ++h) {
+    std::vector<Eigen::MatrixXd> data;
+    if (!is_ok(frame_observations<D>(set, samples, layout, h, data))) return panels;
+    const auto& m = model.arm[h];
+    const std::string& color = h == 0 ? kLeftColor : kRightColor;
+    for (std::size_t j = 0; j < m.frames; ++j) {
+      FigurePanel panel;
+      panel.title = std::string(kArm[h]) + " in frame " + describe(m.frame[j], objects);
+      const Eigen::Index T = samples.samples;
+      for (Eigen::Index i = 0; i * T < data[j].cols(); ++i)
+        panel.curves.push_back({data[j].block(1, i * T, D, T), color, 1.0, 0.6, false});
+      for (std::size_t k = 0; k < m.components; ++k) {
+        const auto& c = m.component[k];
+        const auto& conditional = c.in_frame[j];
+        const Vec<double, 2 * D> mean = conditional.mean_at(c.phase_mean);
+        const Mat<double, 2 * D, 2 * D> cov =
+            conditional.covariance +
+            c.phase_variance * conditional.slope * conditional.slope.transpose();
+        panel.gaussians.push_back(
+            {mean.template head<D>(), cov.template topLeftCorner<D, D>(), color});
+      }
+      panel.markers.push_back({Eigen::VectorXd::Zero(D), "#000000", ""});
+      panels.push_back(std::move(panel));
+    }
+  }
+  return panels;
+}
+
+}  // namespace birp::offline

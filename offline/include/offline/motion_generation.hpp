@@ -1,0 +1,304 @@
+#pragma once
+
+#include <array>
+#include <offline/defaults.hpp>
+#include <offline/horizon_tracker.hpp>
+#include <offline/phase_targets.hpp>
+#include <string>
+#include <vector>
+
+#include <birp/coordinated_tracking.hpp>
+#include <birp/linear_system.hpp>
+
+namespace birp::offline {
+
+// How the two arms' motions are generated (method.md section 6):
+//   independent     each arm from its fixed frames only (no coordination);
+//   leader-follower the leader's motion is given (or generated independently), the follower's
+//                   relative frame follows it step by step;
+//   synergistic     both unknown: start independent, then Gauss-Seidel leader-follower sweeps
+//                   (new left from old right, new right from new left) to a tolerance;
+//   coordinated     both arms in one stacked Riccati problem with the relative-motion cost;
+//   all             coordinated control with the relative frames, iterated like synergistic.
+enum class GenerationMode { Independent, LeaderFollower, Synergistic, Coordinated, All };
+
+[[nodiscard]] GenerationMode parse_generation_mode(const std::string& name);  // throws
+[[nodiscard]] const char* to_string(GenerationMode mode);
+
+struct GenerationOptions {
+  GenerationMode mode = GenerationMode::Synergistic;
+  Arm leader = Arm::Left;
+  double tolerance = kDefaultGenerationTolerance;  // largest position change between sweeps
+  int max_iterations = kDefaultGenerationIterations;
+};
+
+template <int D>
+struct GeneratedMotion {
+  std::array<std::vector<Vec<double, 2 * D>>, 2> states;  // [arm][t]: [x; xdot], T states
+  double time_step = 0.0;
+  int iterations = 1;     // the sweeps run (synergistic, all); 1 otherwise
+  double residual = 0.0;  // the last sweep's largest position change
+  bool converged = true;  // false: stopped by max_iterations
+};
+
+// The mode a model was fitted for: all, synergistic (relative frames), coordinated (relative-
+// motion model) or independent.
+template <int D>
+[[nodiscard]] GenerationMode default_mode(const OfflineModel<D>& model) {
+  const bool frames =
+      model.arm[0].has_frame(FrameKind::Relative) || model.arm[1].has_frame(FrameKind::Relative);
+  if (frames && model.has_relative_model) return GenerationMode::All;
+  if (frames) return GenerationMode::Synergistic;
+  return model.has_relative_model ? GenerationMode::Coordinated : GenerationMode::Independent;
+}
+
+namespace detail {
+
+template <int D>
+using States = std::vector<Vec<double, 2 * D>>;
+
+template <int D>
+double largest_position_change(const States<D>& a, const States<D>& b) {
+  double largest = 0.0;
+  for (std::size_t t = 0; t < a.size(); ++t)
+    largest = std::max(largest, (a[t].template head<D>() - b[t].template head<D>()).norm());
+  return largest;
+}
+
+// Everything one generation needs: per arm the targets with and without the relative frame and
+// a tracker, the relative-motion targets, and the stacked tracker of coordinated control.
+template <int D>
+class Generator {
+ public:
+  static constexpr int N = 2 * D;
+  using State = Vec<double, N>;
+  using Stacked = Vec<double, 2 * N>;
+
+  Generator(const OfflineModel<D>& model, const OfflineTask<D>& task)
+      : model_(model), task_(task) {}
+
+  [[nodiscard]] Status prepare(bool coordinated) {
+    if (const Status s = make_double_integrator<double, D>(model_.timing.time_step, system_);
+        !is_ok(s)) {
+      return s;
+    }
+    const Mat<double, D, D> R = model_.tracking.control_cost * Mat<double, D, D>::Identity();
+    for (const Arm arm : {Arm::Left, Arm::Right}) {
+      const std::size_t h = index(arm);
+      OfflinePhaseModel<D> fixed_only;
+      if (const Status s = without_relative_frame<D>(model_.of(arm), fixed_only); !is_ok(s))
+        return s;
+      if (const Status s = full_[h].bind(model_.of(arm), task_, arm, model_); !is_ok(s)) return s;
+      if (const Status s = fixed_[h].bind(fixed_only, task_, arm, model_); !is_ok(s)) return s;
+      if (!coordinated) {
+        if (const Status s = tracker_[h].factorize(system_, R, full_[h].precisions()); !is_ok(s)) {
+          return s;
+        }
+        if (const Status s = fixed_tracker_[h].factorize(system_, R, fixed_[h].precisions());
+            !is_ok(s)) {
+          return s;
+        }
+      }
+      x0_[h] = task_.start[h].origin;
+      x0_[h].template tail<D>().setZero();
+    }
+    if (!coordinated) return Status::Ok;
+    if (!model_.has_relative_model) return Status::InvalidArgument;
+    if (const Status s = relative_.bind(model_.relative, task_, Arm::Left, model_); !is_ok(s)) {
+      return s;
+    }
+    const Mat<double, 2 * D, 2 * D> stacked_r =
+        model_.tracking.control_cost * Mat<double, 2 * D, 2 * D>::Identity();
+    const auto stacked_system = stack_systems(system_, system_);
+    for (const bool with_relative_frames : {false, true}) {
+      std::vector<Mat<double, 2 * N, 2 * N>> q(relative_.steps());
+      for (std::size_t t = 0; t < q.size(); ++t) {
+        Stacked unused;
+        if (const Status s = stacked_target(with_relative_frames, t, State::Zero(), State::Zero(),
+                                            State::Zero(), q[t], unused);
+            !is_ok(s)) {
+          return s;
+        }
+      }
+      auto& tracker = with_relative_frames ? coordinated_ : fixed_coordinated_;
+      if (const Status s = tracker.factorize(stacked_system, stacked_r, q); !is_ok(s)) return s;
+    }
+    return Status::Ok;
+  }
+
+  // One arm tracking its reference, the relative frame at `other` (ignored without one).
+  [[nodiscard]] Status track_arm(Arm arm, bool with_relative_frame, const States<D>& other,
+                                 States<D>& out) {
+    const std::size_t h = index(arm);
+    const PhaseTargets<D>& targets = with_relative_frame ? full_[h] : fixed_[h];
+    States<D> mean;
+    if (const Status s = targets.means(targets.uses_relative_frame() ? other : States<D>{}, mean);
+        !is_ok(s)) {
+      return s;
+    }
+    States<D> q(mean.size());
+    for (std::size_t t = 0; t < mean.size(); ++t)
+      q[t] = targets.precisions()[t] * mean[t];
+    return (with_relative_frame ? tracker_[h] : fixed_tracker_[h]).solve(q, x0_[h], out);
+  }
+
+  // Both arms in the stacked problem; arm h's relative frame (when used) at others[other(h)].
+  [[nodiscard]] Status track_coordinated(bool with_relative_frames,
+                                         const std::array<States<D>, 2>& others,
+                                         std::array<States<D>, 2>& out) {
+    std::array<States<D>, 2> mean;
+    for (std::size_t h = 0; h < 2; ++h) {
+      const PhaseTargets<D>& targets = with_relative_frames ? full_[h] : fixed_[h];
+      if (const Status s =
+              targets.means(targets.uses_relative_frame() ? others[1 - h] : States<D>{}, mean[h]);
+          !is_ok(s)) {
+        return s;
+      }
+    }
+    States<D> relative_mean;
+    if (const Status s = relative_.means({}, relative_mean); !is_ok(s)) return s;
+    std::vector<Stacked> q(relative_mean.size());
+    for (std::size_t t = 0; t < q.size(); ++t) {
+      Mat<double, 2 * N, 2 * N> unused;
+      if (const Status s = stacked_target(with_relative_frames, t, mean[0][t], mean[1][t],
+                                          relative_mean[t], unused, q[t]);
+          !is_ok(s)) {
+        return s;
+      }
+    }
+    Stacked x0;
+    x0 << x0_[0], x0_[1];
+    std::vector<Stacked> stacked;
+    auto& tracker = with_relative_frames ? coordinated_ : fixed_coordinated_;
+    if (const Status s = tracker.solve(q, x0, stacked); !is_ok(s)) return s;
+    for (std::size_t h = 0; h < 2; ++h) {
+      out[h].resize(stacked.size());
+      for (std::size_t t = 0; t < stacked.size(); ++t)
+        out[h][t] = stacked[t].template segment<N>(static_cast<Eigen::Index>(h) * N);
+    }
+    return Status::Ok;
+  }
+
+ private:
+  [[nodiscard]] Status stacked_target(bool with_relative_frames, std::size_t t,
+                                      const State& mean_left, const State& mean_right,
+                                      const State& mean_relative, Mat<double, 2 * N, 2 * N>& q,
+                                      Stacked& information) const {
+    const auto& left = (with_relative_frames ? full_[0] : fixed_[0]).precisions()[t];
+    const auto& right = (with_relative_frames ? full_[1] : fixed_[1]).precisions()[t];
+    const auto& relative = relative_.precisions()[t];
+    return coordinated_tracking_target<double, N>(
+        left, State(left * mean_left), right, State(right * mean_right), relative,
+        State(relative * mean_relative), model_.tracking.sigma_ctrl, q, information);
+  }
+
+  const OfflineModel<D>& model_;
+  const OfflineTask<D>& task_;
+  LinearSystem<double, N, D> system_;
+  std::array<PhaseTargets<D>, 2> full_;
+  std::array<PhaseTargets<D>, 2> fixed_;
+  PhaseTargets<D> relative_;
+  std::array<HorizonTracker<N, D>, 2> tracker_;
+  std::array<HorizonTracker<N, D>, 2> fixed_tracker_;
+  HorizonTracker<2 * N, 2 * D> coordinated_;
+  HorizonTracker<2 * N, 2 * D> fixed_coordinated_;
+  std::array<State, 2> x0_{};
+};
+
+}  // namespace detail
+
+// Generates both arms' motions on the model's phase grid, starting at rest at the task's starts
+// (method.md section 6). `leader` (leader-follower only, may be empty: then the leader's motion
+// is generated from its fixed frames) holds the leader's T states. InvalidArgument for a mode
+// the model cannot do (coordinated without a relative-motion model) or a leader of the wrong
+// length; the failing libbirp call's status otherwise.
+template <int D>
+[[nodiscard]] Status generate_motion(const OfflineModel<D>& model, const OfflineTask<D>& task,
+                                     const GenerationOptions& options,
+                                     const std::vector<Vec<double, 2 * D>>& leader,
+                                     GeneratedMotion<D>& out) {
+  using detail::States;
+  if (options.max_iterations < 1 || !(options.tolerance >= 0.0)) return Status::InvalidArgument;
+  const bool coordinated =
+      options.mode == GenerationMode::Coordinated || options.mode == GenerationMode::All;
+  detail::Generator<D> generator(model, task);
+  if (const Status s = generator.prepare(coordinated); !is_ok(s)) return s;
+  out = {};
+  out.time_step = model.timing.time_step;
+  auto& [left, right] = out.states;
+  const States<D> none;
+  switch (options.mode) {
+    case GenerationMode::Independent:
+      for (const Arm arm : {Arm::Left, Arm::Right}) {
+        if (const Status s = generator.track_arm(arm, false, none, out.states[index(arm)]);
+            !is_ok(s)) {
+          return s;
+        }
+      }
+      return Status::Ok;
+    case GenerationMode::LeaderFollower: {
+      const Arm follower = other(options.leader);
+      States<D>& lead = out.states[index(options.leader)];
+      if (leader.empty()) {
+        if (const Status s = generator.track_arm(options.leader, false, none, lead); !is_ok(s)) {
+          return s;
+        }
+      } else if (leader.size() != model.timing.phase_samples) {
+        return Status::InvalidArgument;
+      } else {
+        lead = leader;
+      }
+      return generator.track_arm(follower, true, lead, out.states[index(follower)]);
+    }
+    case GenerationMode::Synergistic:
+    case GenerationMode::All: {
+      const bool all = options.mode == GenerationMode::All;
+      if (all) {
+        if (const Status s = generator.track_coordinated(false, {}, out.states); !is_ok(s))
+          return s;
+      } else {
+        for (const Arm arm : {Arm::Left, Arm::Right}) {
+          if (const Status s = generator.track_arm(arm, false, none, out.states[index(arm)]);
+              !is_ok(s)) {
+            return s;
+          }
+        }
+      }
+      out.converged = false;
+      for (out.iterations = 1; out.iterations <= options.max_iterations; ++out.iterations) {
+        const std::array<States<D>, 2> previous = out.states;
+        if (all) {
+          if (const Status s = generator.track_coordinated(true, previous, out.states); !is_ok(s)) {
+            return s;
+          }
+        } else {
+          if (const Status s = generator.track_arm(Arm::Left, true, right, left); !is_ok(s))
+            return s;
+          if (const Status s = generator.track_arm(Arm::Right, true, left, right); !is_ok(s)) {
+            return s;
+          }
+        }
+        out.residual = std::max(detail::largest_position_change<D>(left, previous[0]),
+                                detail::largest_position_change<D>(right, previous[1]));
+        if (out.residual <= options.tolerance) {
+          out.converged = true;
+          return Status::Ok;
+        }
+      }
+      out.iterations = options.max_iterations;
+      return Status::Ok;
+    }
+    case GenerationMode::Coordinated:
+      return generator.track_coordinated(false, {}, out.states);
+  }
+  return Status::InvalidArgument;
+}
+
+extern template Status generate_motion<2>(const OfflineModel<2>&, const OfflineTask<2>&,
+                                          const GenerationOptions&,
+                                          const std::vector<Vec<double, 4>>&, GeneratedMotion<2>&);
+extern template Status generate_motion<3>(const OfflineModel<3>&, const OfflineTask<3>&,
+                                          const GenerationOptions&,
+                                          const std::vector<Vec<double, 6>>&, GeneratedMotion<3>&);
+
+}  // namespace birp::offline

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <filesystem>
+#include <offline/demonstration.hpp>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <birp/bimanual_model.hpp>
+
+namespace birp::offline {
+
+// One body's motion: positions over time.
+struct Trajectory {
+  std::vector<double> time;  // s, strictly increasing
+  Eigen::MatrixXd position;  // D x n
+};
+
+// The leader's motion for `birp generate --leader-trajectory`: a leader CSV (header
+// `time,x,y,z,qx,qy,qz,qw`, what birp-leader streams) or a canonical demonstration file (the
+// `arm` of its first demonstration). Throws std::invalid_argument naming the file and line.
+[[nodiscard]] Trajectory read_leader_trajectory(const std::filesystem::path& path, Arm arm,
+                                                int dimension);
+
+// The leader CSV birp-leader reads: `time,x,y,z,qx,qy,qz,qw`, SI, robot frame. Positions of a 2-D
+// model get z = 0; the orientation is the identity (position-only models). Atomic.
+void write_leader_csv(const Trajectory& trajectory, const std::filesystem::path& path);
+
+// The leader's states on a model's grid: positions at t dt (t < samples), held at the last
+// one after the file ends (the runtime clamps the phase the same way), velocities by central
+// differences: 2D x samples.
+[[nodiscard]] Eigen::MatrixXd leader_states(const Trajectory& trajectory, double dt, int samples);
+
+// Both arms' generated motions as one canonical demonstration (id 0, t dt, no objects).
+[[nodiscard]] DemonstrationSet as_demonstrations(const std::array<Eigen::MatrixXd, 2>& positions,
+                                                 double dt);
+
+}  // namespace birp::offline

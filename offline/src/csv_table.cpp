@@ -1,0 +1,62 @@
+#include <fstream>
+#include <offline/csv_table.hpp>
+#include <offline/text_fields.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace birp::offline {
+
+Table read_csv_table(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path.string());
+  const std::string source = path.string();
+  Table table;
+  std::string line;
+  std::size_t line_number = 0;
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
+    const std::vector<std::string_view> fields = split_fields(line);
+    if (fields.size() == 1 && fields[0].empty()) continue;  // blank line
+    if (table.columns.empty()) {
+      for (const std::string_view f : fields)
+        table.columns.emplace_back(f);
+      continue;
+    }
+    if (fields.size() != table.columns.size()) {
+      throw std::invalid_argument(source + ":" + std::to_string(line_number) + ": " +
+                                  std::to_string(fields.size()) + " fields, the header has " +
+                                  std::to_string(table.columns.size()));
+    }
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      double v = 0.0;
+      if (!parse_number(fields[c], v)) {
+        throw std::invalid_argument(source + ":" + std::to_string(line_number) + ": column '" +
+                                    table.columns[c] + "': '" + std::string(fields[c]) +
+                                    "' is not a number");
+      }
+      values.push_back(v);
+    }
+  }
+  if (table.columns.empty()) throw std::invalid_argument(source + ": empty file");
+  const auto cols = static_cast<Eigen::Index>(table.columns.size());
+  const auto rows = static_cast<Eigen::Index>(values.size()) / cols;
+  table.values =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          values.data(), rows, cols);
+  return table;
+}
+
+void write_csv_table(const Table& table, std::ostream& out) {
+  for (std::size_t c = 0; c < table.columns.size(); ++c)
+    out << (c == 0 ? "" : ",") << table.columns[c];
+  out << '\n';
+  for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
+    for (Eigen::Index c = 0; c < table.values.cols(); ++c)
+      out << (c == 0 ? "" : ",") << format_number(table.values(r, c));
+    out << '\n';
+  }
+}
+
+}  // namespace birp::offline

@@ -1,0 +1,151 @@
+#include <fstream>
+#include <offline/atomic_file.hpp>
+#include <offline/task.hpp>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace birp::offline {
+
+namespace {
+
+std::size_t object_index(const DemonstrationSet& set, const std::string& body) {
+  for (std::size_t i = 0; i < set.object_names.size(); ++i) {
+    if (set.object_names[i] == body) return i;
+  }
+  throw std::invalid_argument("the demonstrations have no object '" + body + "'");
+}
+
+TaskObject object_pose(const DemonstrationSet& set, const Demonstration& demo,
+                       const ObjectSpec& spec) {
+  const BodyTrack& track = demo.objects[object_index(set, spec.body)];
+  const Eigen::Index t = spec.at_end ? track.position.cols() - 1 : 0;
+  TaskObject o{spec.label(), track.position.col(t), Eigen::Quaterniond::Identity()};
+  if (!track.orientation.empty()) o.orientation = track.orientation[static_cast<std::size_t>(t)];
+  return o;
+}
+
+nlohmann::json vector_json(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+Eigen::VectorXd vector_from(const nlohmann::json& j, int size, const std::string& what) {
+  if (!j.is_array() || j.size() != static_cast<std::size_t>(size)) {
+    throw std::invalid_argument(what + ": expected " + std::to_string(size) + " numbers");
+  }
+  Eigen::VectorXd v(size);
+  for (int i = 0; i < size; ++i) {
+    const nlohmann::json& x = j[static_cast<std::size_t>(i)];
+    if (!x.is_number()) throw std::invalid_argument(what + ": not a number");
+    v[i] = x.get<double>();
+  }
+  if (!v.allFinite()) throw std::invalid_argument(what + ": not finite");
+  return v;
+}
+
+}  // namespace
+
+Task demonstration_task(const DemonstrationSet& set, std::size_t demo,
+                        const std::vector<ObjectSpec>& objects) {
+  const Demonstration& d = set.demos.at(demo);
+  Task task;
+  task.dimension = set.dimension;
+  for (std::size_t h = 0; h < 2; ++h) {
+    task.start[h] = d.arm[h].position.col(0);
+    task.end[h] = d.arm[h].position.col(d.arm[h].position.cols() - 1);
+  }
+  for (const ObjectSpec& spec : objects)
+    task.objects.push_back(object_pose(set, d, spec));
+  return task;
+}
+
+Task mean_task(const DemonstrationSet& set, const std::vector<ObjectSpec>& objects) {
+  Task mean = demonstration_task(set, 0, objects);
+  std::vector<Eigen::Vector4d> orientation_sum;
+  for (const TaskObject& o : mean.objects)
+    orientation_sum.push_back(o.orientation.coeffs());
+  for (std::size_t i = 1; i < set.demos.size(); ++i) {
+    const Task t = demonstration_task(set, i, objects);
+    for (std::size_t h = 0; h < 2; ++h) {
+      mean.start[h] += t.start[h];
+      mean.end[h] += t.end[h];
+    }
+    for (std::size_t o = 0; o < objects.size(); ++o) {
+      mean.objects[o].position += t.objects[o].position;
+      const Eigen::Vector4d q = t.objects[o].orientation.coeffs();
+      orientation_sum[o] += q.dot(orientation_sum[o]) < 0 ? -q : q;
+    }
+  }
+  const auto n = static_cast<double>(set.demos.size());
+  for (std::size_t h = 0; h < 2; ++h) {
+    mean.start[h] /= n;
+    mean.end[h] /= n;
+  }
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    mean.objects[o].position /= n;
+    mean.objects[o].orientation.coeffs() = orientation_sum[o].normalized();
+  }
+  return mean;
+}
+
+Task read_task(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path.string());
+  const std::string source = path.string();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
+  Task task;
+  try {
+    task.dimension = j.at("dimension").get<int>();
+    if (task.dimension < 1 || task.dimension > 16) throw std::invalid_argument("dimension");
+    const char* arms[] = {"left", "right"};
+    for (std::size_t h = 0; h < 2; ++h) {
+      task.start[h] =
+          vector_from(j.at("start").at(arms[h]), task.dimension, source + ": start." + arms[h]);
+      task.end[h] =
+          vector_from(j.at("end").at(arms[h]), task.dimension, source + ": end." + arms[h]);
+    }
+    if (j.contains("objects")) {
+      for (const nlohmann::json& o : j.at("objects")) {
+        TaskObject object;
+        object.name = o.value("name", "");
+        object.position = vector_from(o.at("position"), task.dimension,
+                                      source + ": object " + object.name + " position");
+        if (o.contains("orientation")) {
+          const Eigen::VectorXd q = vector_from(
+              o.at("orientation"), 4, source + ": object " + object.name + " orientation");
+          if (std::abs(q.norm() - 1.0) > 1e-3) {
+            throw std::invalid_argument(source + ": object " + object.name +
+                                        " orientation is not a unit quaternion [qx, qy, qz, qw]");
+          }
+          object.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+        }
+        task.objects.push_back(std::move(object));
+      }
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
+  return task;
+}
+
+void write_task(const Task& task, const std::filesystem::path& path) {
+  nlohmann::json j;
+  j["dimension"] = task.dimension;
+  j["start"] = {{"left", vector_json(task.start[0])}, {"right", vector_json(task.start[1])}};
+  j["end"] = {{"left", vector_json(task.end[0])}, {"right", vector_json(task.end[1])}};
+  j["objects"] = nlohmann::json::array();
+  for (const TaskObject& o : task.objects) {
+    const Eigen::Quaterniond& q = o.orientation;
+    j["objects"].push_back({{"name", o.name},
+                            {"position", vector_json(o.position)},
+                            {"orientation", {q.x(), q.y(), q.z(), q.w()}}});
+  }
+  write_file_atomically(path, [&](std::ostream& out) { out << j.dump(1) << '\n'; });
+}
+
+}  // namespace birp::offline

@@ -1,0 +1,80 @@
+#include <offline/atomic_file.hpp>
+#include <offline/csv_table.hpp>
+#include <offline/demonstration_file.hpp>
+#include <offline/phase_samples.hpp>
+#include <offline/text_fields.hpp>
+#include <offline/trajectory_file.hpp>
+#include <stdexcept>
+
+namespace birp::offline {
+
+namespace {
+const std::vector<std::string> kLeaderColumns{"time", "x", "y", "z", "qx", "qy", "qz", "qw"};
+}  // namespace
+
+Trajectory read_leader_trajectory(const std::filesystem::path& path, Arm arm, int dimension) {
+  Trajectory out;
+  const std::string source = path.string();
+  if (path.extension() == ".csv") {
+    const Table table = read_csv_table(path);
+    if (table.columns == kLeaderColumns) {
+      if (dimension != 3 && dimension != 2) throw std::invalid_argument("dimension 2 or 3");
+      out.time.assign(table.values.col(0).data(), table.values.col(0).data() + table.values.rows());
+      out.position = table.values.middleCols(1, dimension).transpose();
+      for (std::size_t t = 1; t < out.time.size(); ++t) {
+        if (!(out.time[t] > out.time[t - 1])) {
+          throw std::invalid_argument(source + ":" + std::to_string(t + 2) +
+                                      ": time is not strictly increasing");
+        }
+      }
+      if (out.time.size() < 2) throw std::invalid_argument(source + ": fewer than 2 samples");
+      if (!out.position.allFinite()) throw std::invalid_argument(source + ": non-finite position");
+      return out;
+    }
+  }
+  const DemonstrationSet set = read_demonstrations(path);
+  if (set.dimension != dimension) {
+    throw std::invalid_argument(source + ": " + std::to_string(set.dimension) +
+                                "-D demonstrations for a " + std::to_string(dimension) +
+                                "-D model");
+  }
+  out.time = set.demos.front().time;
+  out.position = set.demos.front().arm[index(arm)].position;
+  return out;
+}
+
+void write_leader_csv(const Trajectory& trajectory, const std::filesystem::path& path) {
+  Table table;
+  table.columns = kLeaderColumns;
+  const auto n = static_cast<Eigen::Index>(trajectory.time.size());
+  table.values = Eigen::MatrixXd::Zero(n, 8);
+  for (Eigen::Index t = 0; t < n; ++t) {
+    table.values(t, 0) = trajectory.time[static_cast<std::size_t>(t)];
+    table.values.block(t, 1, 1, trajectory.position.rows()) =
+        trajectory.position.col(t).transpose();
+    table.values(t, 7) = 1.0;  // qw: the identity orientation
+  }
+  write_file_atomically(path, [&](std::ostream& out) { write_csv_table(table, out); });
+}
+
+Eigen::MatrixXd leader_states(const Trajectory& trajectory, double dt, int samples) {
+  std::vector<double> query(static_cast<std::size_t>(samples));
+  for (int t = 0; t < samples; ++t)
+    query[static_cast<std::size_t>(t)] = trajectory.time.front() + t * dt;
+  return states_from_positions(interpolate_positions(trajectory.time, trajectory.position, query),
+                               dt);
+}
+
+DemonstrationSet as_demonstrations(const std::array<Eigen::MatrixXd, 2>& positions, double dt) {
+  DemonstrationSet set;
+  set.dimension = static_cast<int>(positions[0].rows());
+  Demonstration demo;
+  for (Eigen::Index t = 0; t < positions[0].cols(); ++t)
+    demo.time.push_back(static_cast<double>(t) * dt);
+  demo.arm[0].position = positions[0];
+  demo.arm[1].position = positions[1];
+  set.demos.push_back(std::move(demo));
+  return set;
+}
+
+}  // namespace birp::offline

@@ -1,0 +1,24 @@
+file(GLOB OFFLINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(REMOVE_ITEM OFFLINE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cpp)
+add_executable(offline_tests ${OFFLINE_TEST_SOURCES})
+target_link_libraries(offline_tests PRIVATE birp_offline birp_test_support GTest::gtest_main
+                                            nlohmann_json::nlohmann_json birp_warnings)
+target_compile_definitions(offline_tests PRIVATE
+  BIRP_SHARED_DIR="${BIRP_SHARED_DIR}"
+  BIRP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  BIRP_PYTHON="/usr/bin/python3")
+gtest_discover_tests(offline_tests
+  PROPERTIES LABELS unit
+  DISCOVERY_TIMEOUT 120)
+
+# The command line as a user runs it: exit statuses, messages, files written or not.
+add_executable(offline_cli_tests cli_test.cpp)
+target_link_libraries(offline_cli_tests PRIVATE birp_offline GTest::gtest_main birp_warnings)
+target_compile_definitions(offline_cli_tests PRIVATE
+  BIRP_SHARED_DIR="${BIRP_SHARED_DIR}"
+  BIRP_CLI="$<TARGET_FILE:birp_cli>"
+  BIRP_PYTHON="/usr/bin/python3")
+add_dependencies(offline_cli_tests birp_cli)
+gtest_discover_tests(offline_cli_tests
+  PROPERTIES LABELS integration
+  DISCOVERY_TIMEOUT 120)

@@ -1,0 +1,206 @@
+// `birp` as a user runs it: exit statuses, messages, and what is (not) written.
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "temp_dir.hpp"
+
+namespace {
+
+using birp::testing::TempDir;
+
+const std::string kTake =
+    std::string(BIRP_SHARED_DIR) + "/data/optitrack/Take 2023-03-29 06.23.40 PM.csv";
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs `birp ARGS` in `dir`.
+CliRun birp(const TempDir& dir, const std::string& args) {
+  const std::string command = "cd '" + dir.path().string() + "' && '" + BIRP_CLI + "' " + args +
+                              " >stdout.txt 2>stderr.txt";
+  const int raw = std::system(command.c_str());
+  CliRun r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read(dir / "stdout.txt");
+  r.err = read(dir / "stderr.txt");
+  return r;
+}
+
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  const TempDir dir;
+  for (const std::string command :
+       {"import", "synth", "fit", "inspect", "generate", "plot", "paper", "sweep"}) {
+    const CliRun r = birp(dir, command + " --help");
+    EXPECT_EQ(r.status, 0) << command;
+    EXPECT_NE(r.out.find("usage: birp " + command), std::string::npos) << command;
+    EXPECT_NE(r.out.find("--help"), std::string::npos) << command;
+  }
+  EXPECT_EQ(birp(dir, "--help").status, 0);
+}
+
+TEST(Cli, BadCommandLinesExitWithTwoAndSayWhy) {
+  const TempDir dir;
+  EXPECT_EQ(birp(dir, "").status, 2);
+  EXPECT_EQ(birp(dir, "frobnicate").status, 2);
+  CliRun r = birp(dir, "fit");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("expected 1 argument(s), got 0"), std::string::npos) << r.err;
+  r = birp(dir, "fit demos.csv -o m.birp --bogus");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown option --bogus"), std::string::npos) << r.err;
+  r = birp(dir, "synth bezier2d -o d.csv --demos");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--demos needs a value"), std::string::npos) << r.err;
+  r = birp(dir, "fit missing.csv -o m.birp");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cannot open missing.csv"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.birp"));
+}
+
+// Box carrying, synergistic: synth, fit with every coordination, inspect, generate for a moved
+// box, export the left hand for birp-leader, plot.
+TEST(Cli, BoxCarryingPipeline) {
+  const TempDir dir;
+  ASSERT_EQ(birp(dir, "synth box --demos 6 -o box.csv").status, 0);
+  CliRun r = birp(dir, "fit box.csv -o box.birp --coordination all --frames start,box,box@end");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("converged after"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("object 1 (box@end)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;  // K 5, P 4: within the runtime's
+  ASSERT_TRUE(std::filesystem::exists(dir / "box.task.json"));
+  r = birp(dir, "inspect box.birp --components");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("valid birp model blob, format 1.0"), std::string::npos);
+  EXPECT_NE(r.out.find("relative motion: 5 components, 2 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("runtime default capacity (K <= 8, P <= 4): fits"), std::string::npos);
+
+  // Move the box's destination 5 cm and generate.
+  nlohmann::json task = nlohmann::json::parse(read(dir / "box.task.json"));
+  task["objects"][1]["position"][1] = task["objects"][1]["position"][1].get<double>() + 0.05;
+  std::ofstream(dir / "moved.json") << task.dump();
+  r = birp(dir, "generate box.birp --task moved.json -o motion.csv --leader-csv leader.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("mode all"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(converged)"), std::string::npos) << r.err;
+  const std::string leader = read(dir / "leader.csv");
+  EXPECT_EQ(leader.substr(0, leader.find('\n')), "time,x,y,z,qx,qy,qz,qw");
+  EXPECT_EQ(lines(leader), 101U);  // header + the model's 100 phase samples
+  EXPECT_EQ(lines(read(dir / "motion.csv")), 101U);
+
+  r = birp(dir, "plot --demos box.csv --model box.birp --motion motion.csv -o box.svg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // demonstrations, 2 arms x 4 frames, the motion
+  EXPECT_NE(r.err.find("(10 panels)"), std::string::npos) << r.err;
+  EXPECT_NE(read(dir / "box.svg").find("left in frame object 1 (box@end)"), std::string::npos);
+}
+
+// Pouring, leader-follower: the follower's model has no end frame; the leader's motion comes
+// from a file in birp-leader's format.
+TEST(Cli, PouringLeaderFollowerPipeline) {
+  const TempDir dir;
+  ASSERT_EQ(birp(dir, "synth pouring -o pour.npy").status, 0);
+  CliRun r = birp(dir,
+                  "fit pour.npy -o pour.birp --coordination none --left-frames start,end "
+                  "--right-frames start,relative");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(birp(dir,
+                 "generate pour.birp --task pour.task.json --mode independent -o solo.csv "
+                 "--leader-csv leader.csv --leader-csv-arm left")
+                .status,
+            0);
+  r = birp(dir,
+           "generate pour.birp --task pour.task.json --mode leader-follower --leader left "
+           "--leader-trajectory leader.csv -o follow.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = birp(dir, "generate pour.birp --task pour.task.json --mode coordinated -o x.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("does the model support this mode"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.csv"));
+}
+
+TEST(Cli, ImportsTheRealTakeAndRefusesBrokenOnesWritingNothing) {
+  const TempDir dir;
+  CliRun r =
+      birp(dir, "import motive '" + kTake + "' --left Left --right Right --object Box -o take.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("906 frames at 120 Hz"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(read(dir / "take.csv")), 907U);
+  r = birp(dir, "import motive '" + kTake +
+                    "' --left Left --right Right --segments auto --rest-speed 0.1 --list-segments");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("segment 1:"), std::string::npos) << r.out;
+
+  r = birp(dir, "import motive '" + kTake + "' --left Left --right Right --object Cup -o cup.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no rigid body 'Cup'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "cup.csv"));
+  {
+    std::ifstream in(kTake, std::ios::binary);
+    std::ofstream out(dir / "short.csv", std::ios::binary);
+    std::string line;
+    for (int i = 0; i < 300 && std::getline(in, line); ++i)
+      out << line << '\n';
+  }
+  r = birp(dir, "import motive short.csv --left Left --right Right -o short_out.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(entry.path().filename().string().find("short_out"), std::string::npos)
+        << entry.path();
+}
+
+TEST(Cli, InspectRefusesCorruptBlobsAndFitWarnsBeyondTheRuntimesCapacity) {
+  const TempDir dir;
+  ASSERT_EQ(birp(dir, "synth bezier2d -o b.csv").status, 0);
+  CliRun r = birp(dir, "fit b.csv -o b.birp --samples 50 --components 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: 10 components and 3 frames exceed the runtime's default capacity"),
+            std::string::npos)
+      << r.err;
+  std::string blob = read(dir / "b.birp");
+  blob[200] = static_cast<char>(blob[200] ^ 0x01);
+  std::ofstream(dir / "bad.birp", std::ios::binary) << blob;
+  r = birp(dir, "inspect bad.birp");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("checksum mismatch"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("at byte " + std::to_string(blob.size() - 4)), std::string::npos) << r.err;
+  r = birp(dir, "inspect b.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bad magic"), std::string::npos) << r.err;
+}
+
+TEST(Cli, PaperWritesTheTableJsonFiguresAndModels) {
+  const TempDir dir;
+  const CliRun r = birp(dir, "paper --out results");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.out), 13U);  // header + 12 rows
+  EXPECT_NE(r.out.find("leader_follower_3d   repr"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read(dir / "results" / "paper.json"));
+  EXPECT_EQ(j.at("experiments").size(), 12U);
+  for (const char* figure : {"bezier2d", "bezier3d", "leader_follower_2d", "leader_follower_3d"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "results" / (std::string(figure) + ".svg")))
+        << figure;
+  EXPECT_TRUE(std::filesystem::exists(dir / "results" / "models" / "bezier3d_all.birp"));
+  EXPECT_EQ(birp(dir, "inspect results/models/bezier3d_all.birp").status, 0);
+}
+
+}  // namespace
