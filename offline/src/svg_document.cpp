@@ -44,9 +44,16 @@ SvgDocument::SvgDocument(double width, double height) : width_(width), height_(h
 void SvgDocument::polyline(const std::vector<Eigen::Vector2d>& points, const SvgStyle& style,
                            bool closed) {
   body_ += closed ? "<polygon points=\"" : "<polyline points=\"";
-  for (const Eigen::Vector2d& p : points)
-    body_ += number(p.x()) + "," + number(p.y()) + " ";
-  body_ += "\"" + attributes(style) + " stroke-linejoin=\"round\"/>\n";
+  for (const Eigen::Vector2d& p : points) {
+    // Appended piece by piece: GCC 12 -O2 misreports `a + "," + b` here as overlapping (-Wrestrict).
+    body_ += number(p.x());
+    body_ += ',';
+    body_ += number(p.y());
+    body_ += ' ';
+  }
+  body_ += '"';
+  body_ += attributes(style);
+  body_ += " stroke-linejoin=\"round\"/>\n";
 }
 
 void SvgDocument::circle(const Eigen::Vector2d& center, double radius, const SvgStyle& style) {

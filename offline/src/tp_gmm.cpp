@@ -17,18 +17,27 @@ Index count(std::size_t n) {
   return static_cast<Index>(n);
 }
 
+// Buffers of one frame's size, reused across iterations: samples x dimensions temporaries would
+// otherwise be allocated and returned to the system several times per component and iteration.
+struct Workspace {
+  MatrixXd centred;
+  MatrixXd weighted;
+  Eigen::RowVectorXd row;
+};
+
 // log pi_k + sum_j [log N(x_{j,n} | mu_jk, Sigma_jk) - lambda/2 tr(Sigma_jk^-1)]: K x N.
 Status log_joint(const TpGmm& model, const std::vector<MatrixXd>& data, double regularizer,
-                 MatrixXd& out) {
+                 Workspace& ws, MatrixXd& out) {
   const Index n = data[0].cols();
   const auto dim = static_cast<double>(data[0].rows());
   out.resize(count(model.components()), n);
   for (std::size_t k = 0; k < model.components(); ++k) {
-    Eigen::RowVectorXd row = Eigen::RowVectorXd::Constant(n, std::log(model.prior[count(k)]));
+    ws.row.setConstant(n, std::log(model.prior[count(k)]));
     for (std::size_t j = 0; j < data.size(); ++j) {
       const Eigen::LLT<MatrixXd> factor(model.covariance[k][j]);
       if (factor.info() != Eigen::Success) return Status::NotPositiveDefinite;
-      const MatrixXd whitened = factor.matrixL().solve(data[j].colwise() - model.mean[k][j]);
+      ws.centred = data[j].colwise() - model.mean[k][j];
+      factor.matrixL().solveInPlace(ws.centred);  // whitened
       const double log_det = 2.0 * factor.matrixLLT().diagonal().array().log().sum();
       // tr(Sigma^-1) = |L^-1|_F^2
       const double widening =
@@ -37,10 +46,10 @@ Status log_joint(const TpGmm& model, const std::vector<MatrixXd>& data, double r
                                   .solve(MatrixXd::Identity(factor.rows(), factor.cols()))
                                   .squaredNorm()
               : 0.0;
-      row.array() -= 0.5 * (whitened.colwise().squaredNorm().array() +
-                            dim * std::log(2.0 * std::numbers::pi) + log_det + widening);
+      ws.row.array() -= 0.5 * (ws.centred.colwise().squaredNorm().array() +
+                               dim * std::log(2.0 * std::numbers::pi) + log_det + widening);
     }
-    out.row(count(k)) = row;
+    out.row(count(k)) = ws.row;
   }
   return out.hasNaN() ? Status::NonFinite : Status::Ok;  // -inf: a component of prior 0
 }
@@ -59,7 +68,7 @@ double normalize_columns(MatrixXd& log_joint) {
 }
 
 void m_step(const std::vector<MatrixXd>& data, const MatrixXd& responsibility, double regularizer,
-            TpGmm& model) {
+            Workspace& ws, TpGmm& model) {
   const auto n = static_cast<double>(data[0].cols());
   for (std::size_t k = 0; k < model.components(); ++k) {
     const VectorXd w = responsibility.row(count(k)).transpose();
@@ -69,8 +78,9 @@ void m_step(const std::vector<MatrixXd>& data, const MatrixXd& responsibility, d
     if (!(weight > 0.0)) continue;
     for (std::size_t j = 0; j < data.size(); ++j) {
       const VectorXd mu = data[j] * w / weight;
-      const MatrixXd centred = data[j].colwise() - mu;
-      MatrixXd sigma = centred * w.asDiagonal() * centred.transpose() / weight;
+      ws.centred = data[j].colwise() - mu;
+      ws.weighted = ws.centred * w.asDiagonal();
+      MatrixXd sigma = ws.weighted * ws.centred.transpose() / weight;
       sigma.diagonal().array() += regularizer;
       model.mean[k][j] = mu;
       model.covariance[k][j] = 0.5 * (sigma + sigma.transpose());
@@ -95,7 +105,8 @@ Status tp_gmm_log_likelihood(const TpGmm& model, const std::vector<MatrixXd>& da
   if (const Status s = check_data(data); !is_ok(s)) return s;
   if (model.frames() != data.size() || model.components() == 0) return Status::InvalidArgument;
   MatrixXd joint;
-  if (const Status s = log_joint(model, data, regularizer, joint); !is_ok(s)) return s;
+  Workspace ws;
+  if (const Status s = log_joint(model, data, regularizer, ws, joint); !is_ok(s)) return s;
   out = normalize_columns(joint);
   return std::isfinite(out) ? Status::Ok : Status::NonFinite;
 }
@@ -124,11 +135,13 @@ Status fit_tp_gmm(const std::vector<MatrixXd>& data, const EmOptions& options, T
   model.prior = VectorXd::Zero(count(k_count));
   model.mean.assign(k_count, std::vector<VectorXd>(data.size()));
   model.covariance.assign(k_count, std::vector<MatrixXd>(data.size()));
-  m_step(data, responsibility, options.regularizer, model);
+  Workspace ws;
+  m_step(data, responsibility, options.regularizer, ws, model);
   MatrixXd plain;
   for (int iteration = 1;; ++iteration) {
-    if (const Status s = log_joint(model, data, 0.0, plain); !is_ok(s)) return s;
-    if (const Status s = log_joint(model, data, options.regularizer, responsibility); !is_ok(s)) {
+    if (const Status s = log_joint(model, data, 0.0, ws, plain); !is_ok(s)) return s;
+    if (const Status s = log_joint(model, data, options.regularizer, ws, responsibility);
+        !is_ok(s)) {
       return s;
     }
     const double log_likelihood = normalize_columns(plain);
@@ -145,7 +158,7 @@ Status fit_tp_gmm(const std::vector<MatrixXd>& data, const EmOptions& options, T
       }
     }
     if (iteration == options.max_iterations) return Status::Ok;
-    m_step(data, responsibility, options.regularizer, model);
+    m_step(data, responsibility, options.regularizer, ws, model);
   }
 }
 

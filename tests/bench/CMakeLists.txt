@@ -9,3 +9,8 @@ function(birp_benchmark name)
 endfunction()
 
 birp_benchmark(libbirp_bench product_of_experts_bench.cpp linear_quadratic_tracker_bench.cpp)
+
+if(BIRP_HOSTED)
+  birp_benchmark(offline_bench offline_bench.cpp)
+  target_link_libraries(offline_bench PRIVATE birp_offline)
+endif()

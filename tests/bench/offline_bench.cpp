@@ -1,0 +1,145 @@
+// `birp fit` and `birp generate` (coordination in control) against the dense batch formulation
+// of the same generation (tests/support/batch_tracking.hpp on the stacked two-arm system: the
+// (T - 1) 2D square normal matrix of the paper's U, 2786 x 2786 at D = 7, T = 200, as the
+// authors' code builds it). D = 7 instantiates libbirp and offline/ at the Panda's joint count.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include <offline/model_fitting.hpp>
+#include <offline/motion_generation.hpp>
+
+#include "batch_tracking.hpp"
+
+namespace birp::offline {
+namespace {
+
+// Three demonstrations of smooth D-dimensional motions (sums of sines with per-demonstration
+// phases and amplitudes) that end together, T samples over 2 s.
+template <int D>
+DemonstrationSet smooth_demonstrations(int samples) {
+  DemonstrationSet set;
+  set.dimension = D;
+  for (int i = 0; i < 3; ++i) {
+    Demonstration demo;
+    demo.id = i;
+    for (int t = 0; t < samples; ++t) demo.time.push_back(2.0 * t / (samples - 1));
+    for (std::size_t h = 0; h < 2; ++h) {
+      Eigen::MatrixXd p(D, samples);
+      for (int t = 0; t < samples; ++t) {
+        const double s = static_cast<double>(t) / (samples - 1);
+        for (int a = 0; a < D; ++a) {
+          const double start = (h == 0 ? -1.0 : 1.0) * (1 + 0.1 * a) + 0.2 * i;
+          p(a, t) = (1 - s) * start + 0.3 * std::sin(3 * s + a + i + static_cast<double>(h)) * std::sin(std::numbers::pi * s);
+        }
+      }
+      demo.arm[h].position = p;
+    }
+    set.demos.push_back(std::move(demo));
+  }
+  return set;
+}
+
+template <int D>
+struct Workload {
+  DemonstrationSet demos;
+  FrameLayout layout;
+  FitOptions options;
+  OfflineModel<D> model;
+  OfflineTask<D> task;
+
+  explicit Workload(int samples) : demos(smooth_demonstrations<D>(samples)) {
+    layout = make_frame_layout("start,end", "start,end", "relative_start,relative_end",
+                               Coordination::Control, kDefaultSigmaRepr, demos);
+    options.samples = samples;
+    FitReport report;
+    if (!is_ok(fit_bimanual_model<D>(demos, layout, options, model, report))) std::abort();
+    Task t = mean_task(demos, layout.objects);
+    t.end[0] = t.end[1] = t.end[0] + Eigen::VectorXd::Constant(D, 0.1);
+    task = to_task_parameters<D>(t);
+  }
+};
+
+template <int D>
+void Fit(benchmark::State& state) {
+  const int samples = static_cast<int>(state.range(0));
+  const Workload<D> w(samples);
+  for (auto _ : state) {
+    OfflineModel<D> model;
+    FitReport report;
+    benchmark::DoNotOptimize(fit_bimanual_model<D>(w.demos, w.layout, w.options, model, report));
+  }
+}
+
+// What `birp generate` does for coordinated control: bind the three models to the task, the
+// per-step products of experts, one stacked Riccati recursion.
+template <int D>
+void GenerateRiccati(benchmark::State& state) {
+  const Workload<D> w(static_cast<int>(state.range(0)));
+  GenerationOptions options;
+  options.mode = GenerationMode::Coordinated;
+  for (auto _ : state) {
+    GeneratedMotion<D> motion;
+    benchmark::DoNotOptimize(generate_motion<D>(w.model, w.task, options, {}, motion));
+  }
+}
+
+// The same targets, then the dense batch solution of the stacked problem.
+template <int D>
+void GenerateDense(benchmark::State& state) {
+  constexpr int N = 2 * D;
+  const Workload<D> w(static_cast<int>(state.range(0)));
+  LinearSystem<double, N, D> arm;
+  (void)make_double_integrator<double, D>(w.model.timing.time_step, arm);
+  const auto system = stack_systems(arm, arm);
+  for (auto _ : state) {
+    std::array<PhaseTargets<D>, 2> targets;
+    PhaseTargets<D> relative;
+    std::array<std::vector<Vec<double, N>>, 3> mean;
+    for (std::size_t h = 0; h < 2; ++h) {
+      const Arm a = h == 0 ? Arm::Left : Arm::Right;
+      (void)targets[h].bind(w.model.of(a), w.task, a, w.model);
+      (void)targets[h].means({}, mean[h]);
+    }
+    (void)relative.bind(w.model.relative, w.task, Arm::Left, w.model);
+    (void)relative.means({}, mean[2]);
+    testing::BatchTrackingProblem p;
+    p.A = system.A;
+    p.B = system.B;
+    p.R = w.model.tracking.control_cost * Eigen::MatrixXd::Identity(2 * D, 2 * D);
+    for (std::size_t t = 0; t < mean[0].size(); ++t) {
+      Mat<double, 2 * N, 2 * N> q;
+      Vec<double, 2 * N> info;
+      const auto& ql = targets[0].precisions()[t];
+      const auto& qr = targets[1].precisions()[t];
+      const auto& qc = relative.precisions()[t];
+      (void)coordinated_tracking_target<double, N>(ql, Vec<double, N>(ql * mean[0][t]), qr,
+                                                   Vec<double, N>(qr * mean[1][t]), qc,
+                                                   Vec<double, N>(qc * mean[2][t]),
+                                                   w.model.tracking.sigma_ctrl, q, info);
+      p.Q.emplace_back(q);
+      p.q.emplace_back(info);
+    }
+    p.x0 = Eigen::VectorXd::Zero(2 * N);
+    p.x0.head(D) = w.task.start[0].origin.template head<D>();
+    p.x0.segment(N, D) = w.task.start[1].origin.template head<D>();
+    benchmark::DoNotOptimize(testing::solve_batch_tracking(p));
+  }
+  state.counters["dense_n"] = static_cast<double>((state.range(0) - 1) * 2 * D);
+}
+
+BENCHMARK_TEMPLATE(Fit, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(Fit, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(GenerateRiccati, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(GenerateRiccati, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(GenerateDense, 3)->Arg(200)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(GenerateDense, 7)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(1);
+// The dense normal matrix at T = 1000 is 5994^2 (D = 3, 0.3 GB, its lifted Su 0.6 GB) and
+// 13986^2 (D = 7, 1.6 GB and 3.1 GB, and about 5.5e12 flops to form): D = 3 runs once; D = 7
+// is left out on a shared 2-core machine (docs: the benchmark report).
+BENCHMARK_TEMPLATE(GenerateDense, 3)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace birp::offline
