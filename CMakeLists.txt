@@ -29,6 +29,7 @@ add_subdirectory(libbirp)
 if(BIRP_HOSTED)
   add_subdirectory(runtime)
   add_subdirectory(drivers)
+  add_subdirectory(offline)
 endif()
 
 if(BIRP_BUILD_TESTS)
