@@ -18,6 +18,7 @@ target_link_libraries(birp_test_support PRIVATE birp_warnings)
 
 add_subdirectory(unit)
 if(BIRP_HOSTED)
+  add_subdirectory(integration)
   add_subdirectory(vcan)
   add_subdirectory(fuzz)
 endif()
