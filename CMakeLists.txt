@@ -11,6 +11,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # A bare-metal toolchain turns the hosted parts off: only libbirp (and its MCU test image) build.
 option(BIRP_HOSTED "Build the Linux parts: offline tool, runtime, drivers" ON)
+option(BIRP_BUILD_OFFLINE "Build the workstation tool (offline/; needs BIRP_HOSTED)" ON)
 option(BIRP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BIRP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(BIRP_WERROR "Treat compiler warnings as errors" OFF)
@@ -29,7 +30,9 @@ add_subdirectory(libbirp)
 if(BIRP_HOSTED)
   add_subdirectory(runtime)
   add_subdirectory(drivers)
-  add_subdirectory(offline)
+  if(BIRP_BUILD_OFFLINE)
+    add_subdirectory(offline)
+  endif()
 endif()
 
 if(BIRP_BUILD_TESTS)

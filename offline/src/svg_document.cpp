@@ -45,7 +45,8 @@ void SvgDocument::polyline(const std::vector<Eigen::Vector2d>& points, const Svg
                            bool closed) {
   body_ += closed ? "<polygon points=\"" : "<polyline points=\"";
   for (const Eigen::Vector2d& p : points) {
-    // Appended piece by piece: GCC 12 -O2 misreports `a + "," + b` here as overlapping (-Wrestrict).
+    // Appended piece by piece: GCC 12 -O2 misreports `a + "," + b` here as overlapping
+    // (-Wrestrict).
     body_ += number(p.x());
     body_ += ',';
     body_ += number(p.y());

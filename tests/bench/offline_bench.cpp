@@ -4,12 +4,11 @@
 // authors' code builds it). D = 7 instantiates libbirp and offline/ at the Panda's joint count.
 #include <cmath>
 #include <numbers>
+#include <offline/model_fitting.hpp>
+#include <offline/motion_generation.hpp>
 #include <vector>
 
 #include <benchmark/benchmark.h>
-
-#include <offline/model_fitting.hpp>
-#include <offline/motion_generation.hpp>
 
 #include "batch_tracking.hpp"
 
@@ -25,14 +24,16 @@ DemonstrationSet smooth_demonstrations(int samples) {
   for (int i = 0; i < 3; ++i) {
     Demonstration demo;
     demo.id = i;
-    for (int t = 0; t < samples; ++t) demo.time.push_back(2.0 * t / (samples - 1));
+    for (int t = 0; t < samples; ++t)
+      demo.time.push_back(2.0 * t / (samples - 1));
     for (std::size_t h = 0; h < 2; ++h) {
       Eigen::MatrixXd p(D, samples);
       for (int t = 0; t < samples; ++t) {
         const double s = static_cast<double>(t) / (samples - 1);
         for (int a = 0; a < D; ++a) {
           const double start = (h == 0 ? -1.0 : 1.0) * (1 + 0.1 * a) + 0.2 * i;
-          p(a, t) = (1 - s) * start + 0.3 * std::sin(3 * s + a + i + static_cast<double>(h)) * std::sin(std::numbers::pi * s);
+          p(a, t) = (1 - s) * start + 0.3 * std::sin(3 * s + a + i + static_cast<double>(h)) *
+                                          std::sin(std::numbers::pi * s);
         }
       }
       demo.arm[h].position = p;
@@ -115,10 +116,9 @@ void GenerateDense(benchmark::State& state) {
       const auto& ql = targets[0].precisions()[t];
       const auto& qr = targets[1].precisions()[t];
       const auto& qc = relative.precisions()[t];
-      (void)coordinated_tracking_target<double, N>(ql, Vec<double, N>(ql * mean[0][t]), qr,
-                                                   Vec<double, N>(qr * mean[1][t]), qc,
-                                                   Vec<double, N>(qc * mean[2][t]),
-                                                   w.model.tracking.sigma_ctrl, q, info);
+      (void)coordinated_tracking_target<double, N>(
+          ql, Vec<double, N>(ql * mean[0][t]), qr, Vec<double, N>(qr * mean[1][t]), qc,
+          Vec<double, N>(qc * mean[2][t]), w.model.tracking.sigma_ctrl, q, info);
       p.Q.emplace_back(q);
       p.q.emplace_back(info);
     }
