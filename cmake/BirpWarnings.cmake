@@ -4,7 +4,17 @@ target_compile_options(birp_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion
   -Wold-style-cast -Wcast-align -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference
   -Wformat=2 -Wimplicit-fallthrough -Wmisleading-indentation -Wduplicated-cond
-  -Wduplicated-branches -Wlogical-op -Wuseless-cast)
+  -Wduplicated-branches -Wlogical-op)
+# A cast from std::size_t to std::uint32_t is needed where they differ (LP64) and "useless" where
+# they coincide (ILP32): the warning is only meaningful on 64-bit targets.
+if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+  target_compile_options(birp_warnings INTERFACE -Wuseless-cast)
+endif()
+# 32-bit ARM GCC notes that passing some aggregates changed ABI in GCC 7.1: irrelevant when
+# everything is built by one compiler.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
+  target_compile_options(birp_warnings INTERFACE -Wno-psabi)
+endif()
 if(BIRP_WERROR)
   target_compile_options(birp_warnings INTERFACE -Werror)
 endif()

@@ -2,6 +2,7 @@
 #include <cstring>
 #include <drivers/bcm_sync_producer.hpp>
 #include <drivers/nmt.hpp>
+#include <drivers/system_integer.hpp>
 #include <linux/can.h>
 #include <linux/can/bcm.h>
 #include <net/if.h>
@@ -46,8 +47,9 @@ Status BcmSyncProducer::start(const char* interface, std::int64_t period_ns) {
   head.opcode = TX_SETUP;
   head.flags = SETTIMER | STARTTIMER;
   head.count = 0;  // no initial burst: ival2 from the start
-  head.ival2.tv_sec = period_ns / 1'000'000'000;
-  head.ival2.tv_usec = (period_ns % 1'000'000'000) / 1000;
+  head.ival2.tv_sec = to_system_integer<decltype(head.ival2.tv_sec)>(period_ns / 1'000'000'000);
+  head.ival2.tv_usec =
+      to_system_integer<decltype(head.ival2.tv_usec)>((period_ns % 1'000'000'000) / 1000);
   head.can_id = sync.id;
   head.nframes = 1;
   can_frame frame{};

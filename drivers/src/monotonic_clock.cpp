@@ -1,6 +1,7 @@
 #include <cerrno>
 #include <ctime>
 #include <drivers/monotonic_clock.hpp>
+#include <drivers/system_integer.hpp>
 
 namespace birp::drivers {
 
@@ -12,8 +13,8 @@ std::int64_t monotonic_now_ns() {
 
 timespec to_timespec(std::int64_t ns) {
   timespec t{};
-  t.tv_sec = ns / 1'000'000'000;
-  t.tv_nsec = ns % 1'000'000'000;
+  t.tv_sec = to_system_integer<decltype(t.tv_sec)>(ns / 1'000'000'000);
+  t.tv_nsec = to_system_integer<decltype(t.tv_nsec)>(ns % 1'000'000'000);
   return t;
 }
 

@@ -5,6 +5,7 @@
 #include <drivers/arm_config.hpp>
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/simulated_arm.hpp>
+#include <drivers/system_integer.hpp>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -96,7 +97,7 @@ bool parse_fault(std::string_view spec, const SimulatedArmConfig& config,
     fault.kind = InjectedFault::RefuseMode;
   else
     return false;
-  faults[node - config.first_node] = fault;
+  faults[to_system_integer<std::size_t>(node - config.first_node)] = fault;
   return true;
 }
 
@@ -129,7 +130,7 @@ int main(int argc, char** argv) {
       config.first_node = static_cast<std::uint8_t>(number);
     } else if (arg == "--joints" && has_value && tools::parse_unsigned(argv[++i], number) &&
                number >= 1 && number <= kMaxJoints) {
-      config.joint_count = number;
+      config.joint_count = to_system_integer<std::size_t>(number);
     } else if (arg == "--fault" && has_value && fault_count < fault_specs.size()) {
       fault_specs[fault_count++] = argv[++i];
     } else {

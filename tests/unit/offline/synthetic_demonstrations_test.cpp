@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <limits>
 #include <offline/synthetic_demonstrations.hpp>
 
 #include <gtest/gtest.h>
@@ -42,9 +44,17 @@ void expect_curi_workspace(const DemonstrationSet& set) {
       EXPECT_GE(arm.position.row(2).minCoeff(), 0.9);
       EXPECT_LE(arm.position.row(2).maxCoeff(), 1.3);
     }
-    const Eigen::VectorXd apart = (demo.arm[0].position - demo.arm[1].position).colwise().norm();
-    EXPECT_GE(apart.minCoeff(), 0.2);
-    EXPECT_LE(apart.maxCoeff(), 0.6);
+    // A loop, not colwise().norm().minCoeff(): GCC 12 -O2 for aarch64 reads a possibly empty
+    // dynamic vector into that reduction and fails the build with -Werror=null-dereference.
+    double closest = std::numeric_limits<double>::infinity();
+    double farthest = 0.0;
+    for (Eigen::Index t = 0; t < demo.arm[0].position.cols(); ++t) {
+      const double apart = (demo.arm[0].position.col(t) - demo.arm[1].position.col(t)).norm();
+      closest = std::min(closest, apart);
+      farthest = std::max(farthest, apart);
+    }
+    EXPECT_GE(closest, 0.2);
+    EXPECT_LE(farthest, 0.6);
   }
 }
 
