@@ -9,8 +9,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-# A bare-metal toolchain turns the hosted parts off: only libbirp (and its MCU test image) build.
-option(BIRP_HOSTED "Build the Linux parts: offline tool, runtime, drivers" ON)
+# A bare-metal toolchain turns the hosted parts off: only libbirp, the runtime's portable core and
+# the MCU test images build.
+option(BIRP_HOSTED "Build the Linux parts: offline tool, drivers, the runtime's Linux side" ON)
 option(BIRP_BUILD_OFFLINE "Build the workstation tool (offline/; needs BIRP_HOSTED)" ON)
 option(BIRP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(BIRP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -27,8 +28,8 @@ include(BirpSanitizers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(libbirp)
+add_subdirectory(runtime)
 if(BIRP_HOSTED)
-  add_subdirectory(runtime)
   add_subdirectory(drivers)
   if(BIRP_BUILD_OFFLINE)
     add_subdirectory(offline)

@@ -1,5 +1,6 @@
 # runtime: the robot-side controller. The core (controller, planners, supervision) is portable
-# and heap-free; the Linux main and its CAN loop sit on top.
+# and heap-free, and bare-metal builds build it too (tests/mcu runs it on a Cortex-M); the Linux
+# main and its CAN loop sit on top, under if(BIRP_HOSTED).
 add_library(birp_runtime STATIC
   src/curi_controller.cpp
   src/cycle_status.cpp)

@@ -1,6 +1,7 @@
-# Images for QEMU's MPS2 boards (mps2.ld): libbirp's core checks, the CURI default configuration's
-# footprint, and a baseline holding everything of the footprint but libbirp. ctest runs images
-# through the toolchain's CMAKE_CROSSCOMPILING_EMULATOR (qemu-system-arm with semihosting).
+# Images for QEMU's MPS2 boards (mps2.ld): libbirp's core checks, the runtime's Controller in the
+# CURI default configuration (the footprint), and a baseline holding everything of the footprint
+# but libbirp and the runtime. ctest runs images through the toolchain's
+# CMAKE_CROSSCOMPILING_EMULATOR (qemu-system-arm with semihosting).
 
 # The reset path, linked into every image; --undefined pulls the vector table out of the archive.
 add_library(birp_mcu_runtime STATIC startup.cpp semihosting.cpp console.cpp)
@@ -17,13 +18,21 @@ function(birp_mcu_image name)
   target_link_options(${name} PRIVATE -Wl,-Map=$<TARGET_FILE:${name}>.map)
 endfunction()
 
+# Both images read the golden D = 3 model blob, compiled in.
+include(embed_golden_blob.cmake)
+birp_embed_golden_blob(model_v1_d3 ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 birp_mcu_image(birp_mcu_checks checks_main.cpp check.cpp product_of_experts_check.cpp
-               tracking_check.cpp inverse_kinematics_check.cpp)
-target_include_directories(birp_mcu_checks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+               tracking_check.cpp inverse_kinematics_check.cpp model_blob_check.cpp)
+target_include_directories(birp_mcu_checks PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
+                           ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_test(NAME mcu.checks COMMAND birp_mcu_checks)
 
 birp_mcu_image(birp_mcu_baseline baseline_main.cpp)
+target_include_directories(birp_mcu_baseline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 birp_mcu_image(birp_mcu_footprint footprint_main.cpp)
+target_link_libraries(birp_mcu_footprint PRIVATE birp::runtime)
+target_include_directories(birp_mcu_footprint PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(birp_mcu_footprint birp_mcu_baseline)
 string(REGEX REPLACE "nm$" "size" size_tool "${CMAKE_NM}")
 add_custom_command(TARGET birp_mcu_footprint POST_BUILD

@@ -12,5 +12,7 @@ template <typename S>
 void check_tracking(Checker& checker);
 template <typename S>
 void check_inverse_kinematics(Checker& checker);
+template <typename S>
+void check_model_blob(Checker& checker);
 
 }  // namespace birp::mcu

@@ -15,6 +15,8 @@ int main() {
       Check{"tracking<double>", birp::mcu::check_tracking<double>},
       Check{"inverse_kinematics<float>", birp::mcu::check_inverse_kinematics<float>},
       Check{"inverse_kinematics<double>", birp::mcu::check_inverse_kinematics<double>},
+      Check{"model_blob<float>", birp::mcu::check_model_blob<float>},
+      Check{"model_blob<double>", birp::mcu::check_model_blob<double>},
   };
   return birp::mcu::run_checks(kChecks);
 }

@@ -8,6 +8,7 @@
 #include <birp/crc32.hpp>
 #include <birp/model_blob_reader.hpp>
 
+#include "../../support/blob_edits.hpp"
 #include "../../support/file_bytes.hpp"
 #include "../../support/model_json.hpp"
 
@@ -25,16 +26,9 @@ std::string golden(const std::string& name) {
   return std::string(BIRP_GOLDEN_DIR) + "/" + name;
 }
 
-void put_u32(Bytes& b, std::size_t at, std::uint32_t v) {
-  for (std::size_t i = 0; i < 4; ++i)
-    b[at + i] = static_cast<std::byte>((v >> (8 * i)) & 0xFFU);
-}
-void put_f32(Bytes& b, std::size_t at, float v) {
-  put_u32(b, at, std::bit_cast<std::uint32_t>(v));
-}
-void fix_checksum(Bytes& b) {
-  put_u32(b, b.size() - 4, crc32(std::span<const std::byte>(b).first(b.size() - 4)));
-}
+using testing::fix_checksum;
+using testing::put_f32;
+using testing::put_u32;
 
 TEST(Crc32, MatchesTheStandardCheckValue) {
   const char* text = "123456789";
