@@ -2,7 +2,7 @@
 #include <offline/figure.hpp>
 #include <offline/model_figures.hpp>
 #include <offline/paper_experiments.hpp>
-#include <regex>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -40,14 +40,16 @@ TEST(Figure, DrawsCurvesGaussiansAndMarkersAsWellFormedSvg) {
   EXPECT_NE(svg.find("left &amp; right &lt;test&gt;"), std::string::npos);
   // The ellipse is one standard deviation: its polygon spans 2 sqrt(0.2) by 2 sqrt(0.05) in data
   // units, i.e. a 2:1 aspect on the page.
-  const std::regex point(R"((\d+\.\d+),(\d+\.\d+))");
+  // The polygon's points="x,y x,y ..." read as numbers (std::regex trips GCC 12's
+  // -Wmaybe-uninitialized in the sanitizer build).
   const std::size_t start = svg.find("<polygon");
-  const std::string polygon = svg.substr(start, svg.find("/>", start) - start);
+  ASSERT_NE(start, std::string::npos);
+  const std::size_t open = svg.find("points=\"", start) + 8;
+  std::istringstream points(svg.substr(open, svg.find('"', open) - open));
   double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
-  for (auto it = std::sregex_iterator(polygon.begin(), polygon.end(), point);
-       it != std::sregex_iterator(); ++it) {
-    const double x = std::stod((*it)[1]);
-    const double y = std::stod((*it)[2]);
+  double x = 0.0, y = 0.0;
+  char comma = 0;
+  while (points >> x >> comma >> y) {
     xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y),
     ymax = std::max(ymax, y);
   }
