@@ -35,8 +35,9 @@ int main(int argc, char** argv) {
   }
   std::mt19937_64 random(seed);
   std::vector<std::uint8_t> input;
+  std::uniform_int_distribution<std::size_t> length(0, max_length);
   for (unsigned long run = 0; run < runs; ++run) {
-    input.resize(random() % (max_length + 1));
+    input.resize(length(random));
     for (std::uint8_t& b : input)
       b = static_cast<std::uint8_t>(random());
     LLVMFuzzerTestOneInput(input.data(), input.size());

@@ -1,4 +1,5 @@
 #include <array>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -117,13 +118,17 @@ TEST(BoundedPrecision, BoundsTheEigenvaluesOfTheInverse) {
   const Mat<double, 3, 3> covariance = basis * sigma.asDiagonal() * basis.transpose();
   constexpr double lo = 1e-2;
   constexpr double hi = 1e4;
-  Mat<double, 3, 3> q;
+  Mat<double, 3, 3> q = Mat<double, 3, 3>::Zero();
   ASSERT_EQ((bounded_precision<double, 3>(covariance, lo, hi, q)), Status::Ok);
   Vec<double, 3> expected;
   for (int i = 0; i < 3; ++i)
     expected[i] = 1 / (sigma[i] + 1 / hi) + lo;
   const Mat<double, 3, 3> expected_q = basis * expected.asDiagonal() * basis.transpose();
-  EXPECT_LT((q - expected_q).norm(), 1e-9 * hi);
+  // The covariance's entries carry round-off of eps |Sigma| (forming it from the basis), and the
+  // precision at its ceiling amplifies a covariance error by hi^2: that is the attainable accuracy
+  // (x86 lands far inside it, 32-bit ARM's VFP at a few 1e-4).
+  const double attainable = hi * hi * sigma.maxCoeff() * std::numeric_limits<double>::epsilon();
+  EXPECT_LT((q - expected_q).norm(), attainable);
   for (int i = 0; i < 3; ++i) {
     const double rayleigh = basis.col(i).dot(q * basis.col(i));
     EXPECT_GT(rayleigh, lo);

@@ -11,6 +11,7 @@
 #include "../../support/blob_edits.hpp"
 #include "../../support/file_bytes.hpp"
 #include "../../support/model_json.hpp"
+#include "../../support/random_problems.hpp"
 
 namespace birp {
 namespace {
@@ -241,7 +242,7 @@ TEST(ModelBlobReader, SurvivesTruncationAndRandomCorruption) {
     Bytes blob = golden_blob;
     const int flips = 1 + static_cast<int>(rng() % 4);
     for (int f = 0; f < flips; ++f) {
-      blob[rng() % (blob.size() - 4)] = static_cast<std::byte>(rng() & 0xFFU);
+      blob[testing::random_index(rng, blob.size() - 4)] = static_cast<std::byte>(rng() & 0xFFU);
     }
     fix_checksum(blob);
     const BlobReport report = read_model_blob<double, 3, 8, 4>(blob, model);

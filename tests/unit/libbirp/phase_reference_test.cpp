@@ -21,8 +21,8 @@ using Model = PhaseModel<double, D, K, P>;
 
 Model random_model(testing::Rng& rng, bool with_relative) {
   Model m;
-  m.components = 1 + rng() % K;
-  m.frames = 1 + rng() % (with_relative ? P - 1 : P);
+  m.components = 1 + testing::random_index(rng, K);
+  m.frames = 1 + testing::random_index(rng, static_cast<std::size_t>(with_relative ? P - 1 : P));
   for (std::size_t j = 0; j < m.frames; ++j)
     m.frame[j] = {FrameKind::Object, static_cast<std::uint8_t>(j), 1.0};
   if (with_relative)
