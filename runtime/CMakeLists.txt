@@ -1,5 +1,6 @@
 # runtime: the robot-side controller. The core (controller, planners, supervision) is portable
-# and heap-free; the Linux main and its CAN loop sit on top.
+# and heap-free; the robot loop adds the drive master and the leader stream (drivers' OS-free
+# core); the Linux program in app/ sits on top.
 add_library(birp_runtime STATIC
   src/curi_controller.cpp
   src/cycle_status.cpp)
@@ -7,3 +8,11 @@ add_library(birp::runtime ALIAS birp_runtime)
 target_include_directories(birp_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(birp_runtime PUBLIC birp::birp PRIVATE birp_warnings)
+
+add_library(birp_runtime_loop STATIC
+  src/loop_statistics.cpp
+  src/robot_loop.cpp)
+target_link_libraries(birp_runtime_loop PUBLIC birp_runtime birp_drivers_core
+                                        PRIVATE birp_warnings)
+
+add_subdirectory(app)

@@ -19,6 +19,12 @@ endfunction()
 birp_vcan_program(vcan_socket_can_tests socket_can_vcan_test.cpp bus_load_vcan_test.cpp)
 birp_vcan_program(vcan_arm_tests arm_vcan_test.cpp)
 birp_vcan_program(vcan_leader_tests leader_vcan_test.cpp)
+birp_vcan_program(vcan_runtime_tests runtime_vcan_test.cpp)
+target_link_libraries(vcan_runtime_tests PRIVATE birp::runtime)
+target_compile_definitions(vcan_runtime_tests PRIVATE
+  BIRP_RUNTIME_PATH="$<TARGET_FILE:birp-runtime>"
+  BIRP_CLI_PATH="$<TARGET_FILE:birp_cli>")
+add_dependencies(vcan_runtime_tests birp-runtime birp_cli)
 
 function(birp_vcan_test name)
   add_test(NAME vcan.${name} COMMAND ${BIRP_VCAN_RUN} --share ${BIRP_VCAN_OUTPUT} -- ${ARGN}
@@ -29,5 +35,6 @@ endfunction()
 birp_vcan_test(socket_can $<TARGET_FILE:vcan_socket_can_tests>)
 birp_vcan_test(arm $<TARGET_FILE:vcan_arm_tests>)
 birp_vcan_test(leader $<TARGET_FILE:vcan_leader_tests>)
+birp_vcan_test(runtime $<TARGET_FILE:vcan_runtime_tests>)
 birp_vcan_test(python_master /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_master.py
                --sim $<TARGET_FILE:birp-sim-arm>)

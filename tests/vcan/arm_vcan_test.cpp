@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "arm_rig_vcan.hpp"
+#include "candump_recording.hpp"
 
 namespace birp::drivers {
 namespace {
@@ -12,24 +13,7 @@ namespace {
 using testing::ArmOnVcan;
 using testing::ChildProcess;
 using testing::output_path;
-
-// Starts candump -L and waits until it demonstrably records (a marker frame shows up).
-void start_recording(ChildProcess& candump, SocketCanBus& bus, const std::string& interface,
-                     const std::string& log) {
-  ASSERT_TRUE(candump.start({"candump", "-L", interface}, log));
-  CanFrame marker;
-  marker.id = 0x1BADCAFE;  // extended: outside every CANopen identifier
-  marker.extended = true;
-  for (int tries = 0; tries < 500; ++tries) {
-    ASSERT_EQ(bus.send(marker), Status::Ok);
-    std::ifstream file(log);
-    for (std::string line; std::getline(file, line);) {
-      if (line.find("1BADCAFE#") != std::string::npos) return;
-    }
-    sleep_until_ns(monotonic_now_ns() + 20'000'000);
-  }
-  FAIL() << "candump never recorded";
-}
+using testing::start_recording;
 
 TEST_F(ArmOnVcan, BringsUpStreamsAndShutsDownRecordedByCandump) {
   ChildProcess candump;

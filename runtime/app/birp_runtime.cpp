@@ -1,0 +1,314 @@
+// birp-runtime: the robot loop (docs/runtime.md). Validates everything before touching a bus,
+// then brings the follower arm up, controls it every period and shuts down in order.
+#include <cstdio>
+#include <drivers/bus_load.hpp>
+#include <drivers/monotonic_clock.hpp>
+#include <drivers/socket_can_bus.hpp>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <runtime/robot_loop.hpp>
+#include <string_view>
+#include <tool_support.hpp>
+#include <vector>
+
+#include "cycle_log_csv.hpp"
+#include "realtime_setup.hpp"
+#include "runtime_options.hpp"
+
+namespace {
+
+using namespace birp;
+using namespace birp::runtime;
+using app::RuntimeOptions;
+
+constexpr int kExitFault = 1;
+constexpr int kExitBadInput = 2;
+constexpr std::int64_t kBringUpTimeoutNs = 30'000'000'000;
+
+std::uint64_t controller_clock() {
+  return static_cast<std::uint64_t>(drivers::monotonic_now_ns());
+}
+
+bool read_file(const std::string& path, std::vector<std::byte>& bytes) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return false;
+  const std::vector<char> chars{std::istreambuf_iterator<char>(file), {}};
+  bytes.resize(chars.size());
+  for (std::size_t i = 0; i < chars.size(); ++i)
+    bytes[i] = static_cast<std::byte>(chars[i]);
+  return !file.bad();
+}
+
+const char* arm_name(Arm a) {
+  return a == Arm::Left ? "left" : "right";
+}
+
+// The frames the follower's model uses must all be given: a default frame at the origin would
+// silently move the task.
+bool task_covers_model(const CuriController& controller, const RuntimeOptions& o) {
+  const Arm f = *o.follower;
+  const auto& model = controller.model().of(f);
+  bool ok = true;
+  const auto require = [&](bool given, const char* option, const char* arm) {
+    if (!given)
+      std::fprintf(stderr, "error: the model uses this frame: give --%s-%s\n", option, arm);
+    ok = ok && given;
+  };
+  for (std::size_t j = 0; j < model.frames; ++j) {
+    switch (model.frame[j].kind) {
+      case FrameKind::Start:
+        require(o.start[index(f)].has_value(), "start", arm_name(f));
+        break;
+      case FrameKind::End:
+        require(o.end[index(f)].has_value(), "end", arm_name(f));
+        break;
+      case FrameKind::RelativeStart:
+        require(o.start[0].has_value(), "start", "left");
+        require(o.start[1].has_value(), "start", "right");
+        break;
+      case FrameKind::RelativeEnd:
+        require(o.end[0].has_value(), "end", "left");
+        require(o.end[1].has_value(), "end", "right");
+        break;
+      case FrameKind::Object:
+        if (const auto object = static_cast<std::size_t>(model.frame[j].object);
+            object >= o.objects.size()) {
+          std::fprintf(stderr, "error: the model uses object %zu: give %zu --object frames\n",
+                       object, object + 1);
+          ok = false;
+        }
+        break;
+      case FrameKind::Relative:
+        break;
+    }
+  }
+  return ok;
+}
+
+TaskParameters<double, 3> task_from(const RuntimeOptions& o) {
+  TaskParameters<double, 3> task;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (o.start[index(a)]) task.start[index(a)] = TaskFrame<double, 3>::at(*o.start[index(a)]);
+    if (o.end[index(a)]) task.end[index(a)] = TaskFrame<double, 3>::at(*o.end[index(a)]);
+  }
+  for (std::size_t i = 0; i < o.objects.size(); ++i)
+    task.objects[i] = TaskFrame<double, 3>::at(o.objects[i]);
+  task.object_count = o.objects.size();
+  return task;
+}
+
+// Validates the blob and binds the follower's model to the task: nothing has touched a bus yet.
+bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
+  std::vector<std::byte> blob;
+  if (!read_file(o.model, blob)) {
+    std::fprintf(stderr, "error: cannot read the model blob %s\n", o.model.c_str());
+    return false;
+  }
+  if (o.objects.size() > TaskParameters<double, 3>::kMaxObjects) {
+    std::fprintf(stderr, "error: at most %d --object frames\n",
+                 TaskParameters<double, 3>::kMaxObjects);
+    return false;
+  }
+  CuriChains chains;
+  if (const Status s = make_curi_chains({}, chains); !is_ok(s)) {
+    std::fprintf(stderr, "error: CURI's arm chains: %s\n", to_string(s));
+    return false;
+  }
+  ControllerConfig<double, curi::kArmJoints> config = curi_default_config();
+  config.mode = ControlMode::LeaderFollower;
+  config.follower = *o.follower;
+  config.control_period = 1e-9 * static_cast<double>(o.cycle_ns);
+  config.horizon = o.horizon;
+  config.stale_timeout = 1e-3 * o.stale_ms;
+  // The blob alone first, so that a corrupt one is told apart from a task that does not fit it.
+  auto model = std::make_unique<CuriController::Model>();
+  if (const BlobReport r = read_model_blob<double, 3, kCuriComponents, kCuriFrames>(blob, *model);
+      !is_ok(r.status)) {
+    std::fprintf(stderr, "error: %s is not a valid model blob: %s at byte %zu (%s)\n",
+                 o.model.c_str(), to_string(r.status), r.offset, r.field);
+    return false;
+  }
+  const BlobReport report = controller.configure(blob, task_from(o), config, chains);
+  if (!is_ok(report.status)) {
+    std::fprintf(stderr, "error: the model does not fit this task or configuration: %s (%s)\n",
+                 to_string(report.status), report.field);
+  }
+  return task_covers_model(controller, o) && is_ok(report.status);
+}
+
+drivers::ArmConfig arm_config(const RuntimeOptions& o) {
+  drivers::ArmConfig config = drivers::curi_arm_config();
+  config.cycle_period_ns = o.cycle_ns;
+  config.nominal_bitrate = o.bitrate;
+  config.heartbeat_period_ms = o.heartbeat_ms;
+  config.heartbeat_timeout_ms = o.heartbeat_timeout_ms;
+  config.feedback_miss_limit = o.feedback_miss_limit;
+  return config;
+}
+
+// The arm's cyclic traffic, plus the leader's poses when they share the bus (three classic
+// frames of 8 bytes per pose, worst-case stuffing).
+bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
+  drivers::BusLoad load;
+  const drivers::Status s = drivers::ArmMaster::check(config, load);
+  if (s == drivers::Status::InvalidArgument) {
+    std::fprintf(stderr, "error: the arm configuration is not a bus configuration\n");
+    return false;
+  }
+  double leader = 0.0;
+  if (o.leader_bus == o.follower_bus) {
+    const drivers::FrameBits bits = drivers::frame_bits(drivers::FrameFormat::Classic, false, 8);
+    leader = 3.0 * o.leader_rate_hz * bits.nominal_max / o.bitrate;
+  }
+  const double total = load.load_max + leader;
+  std::printf("bus load on %s: %u frames per %lld us cycle, %.1f %% (worst case %.1f %%)",
+              o.follower_bus.c_str(), load.frames_per_cycle,
+              static_cast<long long>(o.cycle_ns / 1000), 100.0 * load.load_min,
+              100.0 * load.load_max);
+  if (leader > 0.0) std::printf(" + leader %.1f %% at %.0f Hz", 100.0 * leader, o.leader_rate_hz);
+  std::printf(" of %u bit/s; limit %.0f %%\n", o.bitrate, 100.0 * config.max_bus_load);
+  if (s == drivers::Status::DoesNotFit || total > config.max_bus_load) {
+    std::fprintf(stderr,
+                 "error: this configuration does not fit the bus: worst case %.1f %% > %.0f %% "
+                 "(lengthen --cycle-us or raise --bitrate)\n",
+                 100.0 * total, 100.0 * config.max_bus_load);
+    return false;
+  }
+  return true;
+}
+
+void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t control_cycles) {
+  const LoopStatistics& st = loop.statistics();
+  std::printf("summary: %llu cycles (%llu controlled) of %lld us, %llu overruns\n",
+              static_cast<unsigned long long>(loop.cycles()),
+              static_cast<unsigned long long>(control_cycles),
+              static_cast<long long>(o.cycle_ns / 1000),
+              static_cast<unsigned long long>(st.overruns()));
+  std::printf(
+      "summary: controller compute median %.0f us (1 us bins), max %.1f us; whole cycle "
+      "max %.1f us\n",
+      1e-3 * static_cast<double>(st.median_ns()), 1e-3 * static_cast<double>(st.max_ns()),
+      1e-3 * static_cast<double>(st.max_loop_ns()));
+  std::printf("summary: statuses");
+  for (const CycleStatus s :
+       {CycleStatus::Tracking, CycleStatus::Finished, CycleStatus::WaitingForLeader,
+        CycleStatus::HoldingStaleLeader, CycleStatus::HoldingNonFinite}) {
+    std::printf("%s %s %llu", s == CycleStatus::Tracking ? "" : ",", to_string(s),
+                static_cast<unsigned long long>(st.count(s)));
+  }
+  const drivers::LeaderPoseCounters& lc = loop.leader().counters();
+  std::printf("\nsummary: leader %llu poses, %llu malformed frames, %llu missed in %llu gaps\n",
+              static_cast<unsigned long long>(lc.poses),
+              static_cast<unsigned long long>(lc.malformed),
+              static_cast<unsigned long long>(lc.missed), static_cast<unsigned long long>(lc.gaps));
+  const drivers::ArmCounters& ac = loop.arm().counters();
+  std::printf("summary: arm %s; %llu frames read, %llu foreign, %llu malformed, %llu not sent\n",
+              to_string(loop.arm().phase()), static_cast<unsigned long long>(ac.frames),
+              static_cast<unsigned long long>(ac.foreign),
+              static_cast<unsigned long long>(ac.malformed),
+              static_cast<unsigned long long>(ac.tx_failures));
+  if (loop.failure() != LoopFailure::None) {
+    const drivers::ArmFault& fault = loop.arm().fault();
+    std::printf("summary: FAILED: %s", to_string(loop.failure()));
+    if (fault.kind != drivers::FaultKind::None && fault.joint < 0)
+      std::printf(" (%s on the bus)", to_string(fault.kind));
+    if (fault.kind != drivers::FaultKind::None && fault.joint >= 0)
+      std::printf(" (%s at joint %d)", to_string(fault.kind), fault.joint + 1);
+    if (loop.failure() == LoopFailure::ControllerStartFailed)
+      std::printf(" (%s)", to_string(loop.start_status()));
+    std::printf("\n");
+  } else {
+    std::printf("summary: ok\n");
+  }
+}
+
+// Paced by absolute deadlines; after an overrun the schedule restarts from now rather than
+// running back-to-back cycles no drive could answer.
+int run(const RuntimeOptions& o) {
+  auto controller = std::make_unique<CuriController>();
+  controller->set_clock(controller_clock);
+  if (!configure_controller(o, *controller)) return kExitBadInput;
+  const drivers::ArmConfig config = arm_config(o);
+  if (!bus_fits(o, config)) return kExitBadInput;
+
+  const double rate = 1e9 / static_cast<double>(o.cycle_ns);
+  const double logged_s = o.duration_s > 0.0 ? o.duration_s + 60.0 : 600.0;
+  std::vector<CycleRecord> log(o.log.empty() ? 0 : static_cast<std::size_t>(logged_s * rate));
+  drivers::SocketCanBus arm_bus;
+  drivers::SocketCanBus leader_bus;
+  if (!drivers::tools::open_bus(arm_bus, o.follower_bus.c_str(), false) ||
+      !drivers::tools::open_bus(leader_bus, o.leader_bus.c_str(), false)) {
+    return kExitFault;
+  }
+  if (o.realtime) (void)app::enter_realtime(o.priority);
+  drivers::tools::install_stop_handlers();
+
+  auto loop =
+      std::make_unique<RobotLoop>(*controller, arm_bus, leader_bus, drivers::monotonic_now_ns);
+  std::int64_t next = drivers::monotonic_now_ns();
+  if (const drivers::Status s = loop->start(config, *o.follower, o.leader_base_id, log, next);
+      !is_ok(s)) {
+    std::fprintf(stderr, "error: the arm master refused to start: %s\n", to_string(s));
+    return kExitFault;
+  }
+  std::printf("bringing up the %s arm on %s, leader on %s\n", arm_name(*o.follower),
+              o.follower_bus.c_str(), o.leader_bus.c_str());
+  std::fflush(stdout);
+  const std::int64_t begin = next;
+  std::int64_t control_start = 0;
+  std::uint64_t control_cycles = 0;
+  bool stopping = false;
+  bool bring_up_timed_out = false;
+  while (loop->state() != LoopState::Done) {
+    const std::int64_t now = drivers::monotonic_now_ns();
+    const bool timed_out = control_start == 0 && now - begin > kBringUpTimeoutNs;
+    const bool elapsed = control_start != 0 && o.duration_s > 0.0 &&
+                         1e-9 * static_cast<double>(now - control_start) >= o.duration_s;
+    if (!stopping && (drivers::tools::g_stop_requested != 0 || elapsed || timed_out)) {
+      if (timed_out) {
+        std::fprintf(stderr, "error: the arm did not come up within 30 s\n");
+        bring_up_timed_out = true;
+      }
+      stopping = true;
+      loop->request_shutdown();
+    }
+    const LoopState before = loop->state();
+    loop->cycle(now);
+    if (loop->state() == LoopState::Controlling) ++control_cycles;
+    if (before != loop->state()) {
+      if (loop->state() == LoopState::Controlling) control_start = now;
+      // Once per change of state, never in steady cycling.
+      std::printf("state: %s (arm %s)\n", to_string(loop->state()), to_string(loop->arm().phase()));
+      std::fflush(stdout);
+    }
+    next += o.cycle_ns;
+    if (drivers::monotonic_now_ns() > next) {
+      loop->add_overrun();
+      next = drivers::monotonic_now_ns() + o.cycle_ns;
+    }
+    drivers::sleep_until_ns(next);
+  }
+  print_summary(*loop, o, control_cycles);
+  if (!o.log.empty()) {
+    if (!app::write_cycle_log_csv(o.log, {log.data(), loop->logged()})) return kExitFault;
+    std::printf("log: %zu cycles in %s%s\n", loop->logged(), o.log.c_str(),
+                loop->unlogged() > 0 ? " (the buffer filled: later cycles not logged)" : "");
+  }
+  return loop->failure() == LoopFailure::None && !bring_up_timed_out ? 0 : kExitFault;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc == 2 && std::string_view(argv[1]) == "--help") {
+    std::fputs(app::kUsage, stdout);
+    return 0;
+  }
+  RuntimeOptions options;
+  if (!app::parse_runtime_options(argc, argv, options)) {
+    std::fputs(app::kUsage, stderr);
+    return kExitBadInput;
+  }
+  return run(options);
+}

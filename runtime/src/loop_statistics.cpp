@@ -1,0 +1,23 @@
+#include <runtime/loop_statistics.hpp>
+
+namespace birp::runtime {
+
+void LoopStatistics::add_compute(std::uint64_t ns) {
+  const std::uint64_t bin = ns / 1000;
+  ++bins_[bin < kBins ? bin : kBins - 1];
+  ++samples_;
+  if (ns > max_ns_) max_ns_ = ns;
+}
+
+std::uint64_t LoopStatistics::median_ns() const {
+  if (samples_ == 0) return 0;
+  const std::uint64_t half = (samples_ + 1) / 2;
+  std::uint64_t seen = 0;
+  for (std::size_t b = 0; b < kBins; ++b) {
+    seen += bins_[b];
+    if (seen >= half) return (b + 1) * 1000;
+  }
+  return kBins * 1000;
+}
+
+}  // namespace birp::runtime

@@ -1,0 +1,158 @@
+// The robot loop over an in-memory bus: the simulated CURI arm's drives, a leader streaming
+// poses, and the controller on the golden model, cycled in lock step.
+#include <drivers/leader_pose.hpp>
+#include <runtime/robot_loop.hpp>
+#include <vector>
+
+#include "../../support/allocation_counter.hpp"
+#include "../../support/curi_simulated_arm.hpp"
+#include "../../support/memory_can_bus.hpp"
+#include "controller_fixture.hpp"
+
+namespace birp::runtime {
+namespace {
+
+using birp::testing::MemoryCanBus;
+using drivers::ArmPhase;
+using testing::CuriControllerFixture;
+
+std::int64_t g_now = 1'000'000'000;
+std::int64_t test_clock() {
+  return g_now;
+}
+
+struct LoopRig {
+  explicit LoopRig(const drivers::SimulatedArmConfig& sim_config = arm_at_ready()) {
+    fixture.config.control_period = 0.004;  // CURI's 250 Hz: what a 1 Mbit/s bus carries
+    EXPECT_EQ(fixture.configure(fixture_blob()).status, Status::Ok);
+    EXPECT_EQ(sim.power_on(sim_config, g_now), drivers::Status::Ok);
+    config.cycle_period_ns = 4'000'000;
+  }
+
+  static std::vector<std::byte> fixture_blob() { return testing::golden_blob(); }
+
+  // The left arm (the fixture's follower) starting at the ready posture, inside its limits.
+  static drivers::SimulatedArmConfig arm_at_ready() {
+    drivers::SimulatedArmConfig sim = birp::testing::curi_simulated_arm();
+    const Vec<double, 7> ready = curi_ready_posture(Arm::Left);
+    for (std::size_t j = 0; j < 7; ++j)
+      sim.joints[j].initial_position = ready(static_cast<Eigen::Index>(j));
+    return sim;
+  }
+
+  // The leader's pose, a slow circle in front of the robot, three classic frames.
+  void send_leader_pose() {
+    drivers::LeaderPoseMessage message;
+    const double t = 1e-9 * static_cast<double>(g_now);
+    message.pose.position = {0.6 + 0.05 * std::cos(t), 0.05 * std::sin(t), 1.0};
+    message.sequence = sequence++;
+    message.timestamp_us = static_cast<std::uint64_t>(g_now / 1000);
+    std::array<drivers::CanFrame, 3> frames{};
+    ASSERT_EQ(drivers::encode_leader_pose(message, drivers::kLeaderPoseDefaultBaseId, frames),
+              drivers::Status::Ok);
+    for (const drivers::CanFrame& frame : frames)
+      ASSERT_EQ(leader_sender.send(frame), drivers::Status::Ok);
+  }
+
+  // One period: the loop's cycle, then the drives answer what it sent.
+  void cycle(bool with_leader) {
+    g_now += config.cycle_period_ns;
+    if (with_leader && (g_now / config.cycle_period_ns) % 5 == 0) send_leader_pose();
+    loop.cycle(g_now);
+    drivers::CanFrame frame;
+    while (is_ok(sim_bus.receive(frame, 0)))
+      sim.on_frame(frame, g_now);
+    sim.poll(g_now);
+  }
+
+  bool run_until(LoopState state, int max_cycles, bool with_leader) {
+    for (int i = 0; i < max_cycles && loop.state() != state; ++i)
+      cycle(with_leader);
+    return loop.state() == state;
+  }
+
+  CuriControllerFixture fixture;
+  MemoryCanBus::Network network;
+  MemoryCanBus arm_bus{network};
+  MemoryCanBus leader_bus{network};
+  MemoryCanBus sim_bus{network};
+  MemoryCanBus leader_sender{network};
+  drivers::SimulatedArm sim{sim_bus};
+  drivers::ArmConfig config = drivers::curi_arm_config();
+  RobotLoop loop{*fixture.controller, arm_bus, leader_bus, test_clock};
+  std::vector<CycleRecord> log = std::vector<CycleRecord>(20'000);
+  std::uint32_t sequence = 0;
+};
+
+TEST(RobotLoop, BringsUpControlsAndShutsDownWithoutAllocatingInTheCycle) {
+  auto rig = std::make_unique<LoopRig>();
+  ASSERT_EQ(
+      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
+      drivers::Status::Ok);
+  ASSERT_TRUE(rig->run_until(LoopState::Controlling, 2000, false))
+      << to_string(rig->loop.arm().phase());
+  constexpr int kCycles = 5000;
+  const birp::testing::AllocationScope scope;
+  for (int k = 0; k < kCycles; ++k)
+    rig->cycle(true);
+  EXPECT_EQ(scope.allocations(), 0U);
+  ASSERT_EQ(rig->loop.state(), LoopState::Controlling) << to_string(rig->loop.failure());
+  const LoopStatistics& st = rig->loop.statistics();
+  EXPECT_EQ(st.samples(), static_cast<std::uint64_t>(kCycles));
+  EXPECT_GT(st.count(CycleStatus::Tracking) + st.count(CycleStatus::Finished), kCycles / 2U);
+  EXPECT_GT(rig->loop.leader().counters().poses, kCycles / 10U);
+  // The drives followed: the last targets sent are where the joints are, to the per-cycle step.
+  const CycleRecord& last = rig->log[rig->loop.logged() - 1];
+  for (std::size_t j = 0; j < 7; ++j)
+    EXPECT_NEAR(last.measured[j], last.targets[j], 0.01) << "joint " << j + 1;
+  rig->loop.request_shutdown();
+  ASSERT_TRUE(rig->run_until(LoopState::Done, 500, true));
+  EXPECT_EQ(rig->loop.failure(), LoopFailure::None);
+  EXPECT_EQ(rig->loop.arm().phase(), ArmPhase::Off);
+  EXPECT_EQ(rig->loop.logged(), rig->loop.cycles());
+}
+
+TEST(RobotLoop, ADriveFaultIsReportedAndTheArmLeftInOrder) {
+  drivers::SimulatedArmConfig sim = LoopRig::arm_at_ready();
+  sim.faults[3] = {drivers::InjectedFault::Emergency, 300};
+  auto rig = std::make_unique<LoopRig>(sim);
+  ASSERT_EQ(
+      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
+      drivers::Status::Ok);
+  ASSERT_TRUE(rig->run_until(LoopState::Done, 5000, true)) << to_string(rig->loop.state());
+  EXPECT_EQ(rig->loop.failure(), LoopFailure::DriveFault);
+  EXPECT_EQ(rig->loop.arm().fault().joint, 3);
+  EXPECT_EQ(rig->loop.arm().phase(), ArmPhase::Off);
+  EXPECT_GT(rig->loop.statistics().samples(), 0U);  // it was controlling when the drive failed
+}
+
+TEST(RobotLoop, TheLogStopsAtItsCapacityAndCountsTheRest) {
+  auto rig = std::make_unique<LoopRig>();
+  ASSERT_EQ(rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId,
+                            std::span(rig->log).first(10), g_now),
+            drivers::Status::Ok);
+  for (int k = 0; k < 25; ++k)
+    rig->cycle(false);
+  EXPECT_EQ(rig->loop.logged(), 10U);
+  EXPECT_EQ(rig->loop.unlogged(), 15U);
+}
+
+TEST(RobotLoop, RefusesALeaderBaseThatIsNotAFourIdentifierBlock) {
+  auto rig = std::make_unique<LoopRig>();
+  EXPECT_EQ(rig->loop.start(rig->config, Arm::Left, 0x681, rig->log, g_now),
+            drivers::Status::InvalidArgument);
+  EXPECT_EQ(rig->loop.state(), LoopState::Done);
+}
+
+TEST(LoopStatistics, MedianAndMaximumOfComputeTimes) {
+  auto st = std::make_unique<LoopStatistics>();
+  EXPECT_EQ(st->median_ns(), 0U);
+  for (const std::uint64_t ns : {1'500U, 2'500U, 9'000U, 2'200U, 50'000'000U})
+    st->add_compute(ns);
+  EXPECT_EQ(st->median_ns(), 3'000U);  // 2.5 us, in the bin [2, 3) us
+  EXPECT_EQ(st->max_ns(), 50'000'000U);
+  EXPECT_EQ(st->samples(), 5U);
+}
+
+}  // namespace
+}  // namespace birp::runtime

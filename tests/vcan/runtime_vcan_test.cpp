@@ -1,0 +1,315 @@
+// birp-runtime end to end on vcan: birp-sim-arm as the follower arm, birp-leader streaming the
+// leader's motion that `birp generate` made for the model `birp fit` learnt from `birp synth`
+// demonstrations, candump -L as the independent witness of what went over the bus.
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <drivers/monotonic_clock.hpp>
+#include <fstream>
+#include <map>
+#include <runtime/curi_controller.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <birp/inverse_kinematics.hpp>
+
+#include "candump_recording.hpp"
+#include "child_process.hpp"
+#include "vcan_environment.hpp"
+
+namespace birp::runtime {
+namespace {
+
+using testing::ChildProcess;
+using testing::output_path;
+
+std::string vector_text(const Vec<double, 3>& v) {
+  std::ostringstream text;
+  text.precision(17);
+  text << v.x() << "," << v.y() << "," << v.z();
+  return text.str();
+}
+
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+std::vector<double> numbers(const std::string& line) {
+  std::vector<double> values;
+  std::stringstream fields(line);
+  for (std::string field; std::getline(fields, field, ',');)
+    values.push_back(std::strtod(field.c_str(), nullptr));
+  return values;
+}
+
+std::string last_line(const std::string& path) {
+  std::ifstream file(path);
+  std::string line;
+  std::string last;
+  while (std::getline(file, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+std::string whole_file(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// The runtime's CSV log as columns by name (numbers) and the text columns kept as text.
+struct RuntimeLog {
+  std::vector<std::map<std::string, std::string>> rows;
+
+  explicit RuntimeLog(const std::string& path) {
+    std::ifstream file(path);
+    std::string line;
+    std::getline(file, line);
+    std::vector<std::string> names;
+    std::stringstream header(line);
+    for (std::string name; std::getline(header, name, ',');)
+      names.push_back(name);
+    while (std::getline(file, line)) {
+      std::stringstream fields(line);
+      std::map<std::string, std::string> row;
+      for (std::size_t i = 0; i < names.size() && std::getline(fields, row[names[i]], ','); ++i) {
+      }
+      rows.push_back(std::move(row));
+    }
+  }
+  [[nodiscard]] std::size_t count(const std::string& column, const std::string& value) const {
+    std::size_t n = 0;
+    for (const auto& row : rows)
+      n += row.at(column) == value ? 1U : 0U;
+    return n;
+  }
+  [[nodiscard]] Vec<double, 3> position(std::size_t row, const std::string& prefix) const {
+    return {std::stod(rows[row].at(prefix + "_x")), std::stod(rows[row].at(prefix + "_y")),
+            std::stod(rows[row].at(prefix + "_z"))};
+  }
+};
+
+class RuntimeOnVcan : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    interface_ = testing::vcan_interface();
+    bus_ = testing::open_vcan();
+    ASSERT_EQ(make_curi_chains({}, chains_), Status::Ok);
+  }
+
+  // birp-sim-arm's --limits file: CURI's right-arm limits, the joints starting at q0.
+  static bool write_right_arm_limits(const std::string& path, const Vec<double, 7>& q0) {
+    std::ofstream file(path);
+    file.precision(17);
+    file << "min,max,max_velocity,initial\n";
+    for (std::size_t j = 0; j < 7; ++j) {
+      const JointDescription& joint = curi::kRightArm[j];
+      file << joint.lower << "," << joint.upper << "," << joint.velocity << ","
+           << q0(static_cast<Eigen::Index>(j)) << "\n";
+    }
+    return static_cast<bool>(file);
+  }
+
+  std::string path(const std::string& name) const { return output_path("runtime_" + name); }
+
+  std::string runtime_command(const std::string& model, const std::vector<std::string>& extra) {
+    std::string command = std::string(BIRP_RUNTIME_PATH) + " " + model + " --follower-bus " +
+                          interface_ + " --leader-bus " + interface_ + " --arm right";
+    for (const std::string& e : extra)
+      command += " " + e;
+    return command;
+  }
+
+  std::string interface_;
+  drivers::SocketCanBus bus_;
+  CuriChains chains_{};
+};
+
+TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
+  const std::string birp = BIRP_CLI_PATH;
+  const std::string demos = path("demos.csv");
+  const std::string model = path("model.birp");
+  ASSERT_EQ(run(birp + " synth pouring -o " + demos + " > /dev/null"), 0);
+  ASSERT_EQ(run(birp + " fit " + demos + " -o " + model +
+                " --coordination repr --left-frames start,end --right-frames start,relative" +
+                " > /dev/null"),
+            0);
+
+  // The follower (right) arm starts at the pouring demonstrations' nominal right-hand start
+  // (offline/src/synthetic_demonstrations.cpp), reached by IK from the ready posture.
+  IkResult<double, 7> ik;
+  ASSERT_EQ(solve_ik(chains_[index(Arm::Right)], IkTarget<double>{{0.65, -0.25, 1.00}, {}, false},
+                     curi_ready_posture(Arm::Right), IkOptions<double, 7>{}, ik),
+            Status::Ok);
+  RigidTransform<double> start_pose;
+  ASSERT_EQ(forward_kinematics(chains_[index(Arm::Right)], ik.q, start_pose), Status::Ok);
+  const std::string start_right = vector_text(start_pose.translation);
+  const std::string limits = path("limits.csv");
+  ASSERT_TRUE(write_right_arm_limits(limits, ik.q));
+
+  // The leader's end moved from the demonstrations' mean, the follower generated offline.
+  const std::string motion = path("motion.csv");
+  const std::string leader = path("leader.csv");
+  ASSERT_EQ(
+      run(birp + " generate " + model + " --task " + path("model.task.json") + " --start-right " +
+          start_right + " --end-left 0.80,0.02,1.06" + " --mode leader-follower --leader left -o " +
+          motion + " --leader-csv " + leader + " > /dev/null"),
+      0);
+  // The leader then stays where it ended (birp-leader stops at the file's end): the follower
+  // gets time to finish whatever stalls the emulated machine caused.
+  const std::vector<double> end = numbers(last_line(leader));
+  ASSERT_EQ(end.size(), 8U);
+  {
+    std::ofstream padded(leader, std::ios::app);
+    padded.precision(17);
+    for (int k = 1; k <= 50; ++k) {
+      padded << end[0] + 0.1 * k;
+      for (std::size_t i = 1; i < end.size(); ++i)
+        padded << "," << end[i];
+      padded << "\n";
+    }
+  }
+
+  ChildProcess candump;
+  const std::string recording = testing::local_path("runtime.candump.log");
+  testing::start_recording(candump, bus_, interface_, recording);
+  ChildProcess sim;
+  ASSERT_TRUE(sim.start({BIRP_SIM_ARM_PATH, "--interface", interface_, "--limits", limits},
+                        path("sim.log")));
+  ASSERT_TRUE(testing::wait_for_boot_ups(bus_, 1, 7, 20'000'000'000));
+
+  // Watchdogs with room for an emulated machine's stalls, as in the arm tests.
+  const std::string log = path("log.csv");
+  const std::string out = path("out.txt");
+  ChildProcess runtime;
+  std::vector<std::string> argv{BIRP_RUNTIME_PATH,
+                                model,
+                                "--follower-bus",
+                                interface_,
+                                "--leader-bus",
+                                interface_,
+                                "--arm",
+                                "right",
+                                "--start-right",
+                                start_right,
+                                "--duration",
+                                "8",
+                                "--log",
+                                log,
+                                "--stale-ms",
+                                "200",
+                                "--heartbeat-ms",
+                                "200",
+                                "--heartbeat-timeout-ms",
+                                "450",
+                                "--feedback-miss-limit",
+                                "50"};
+  ASSERT_TRUE(runtime.start(argv, out));
+  bool controlling = false;
+  for (int i = 0; i < 3000 && !controlling && runtime.running(); ++i) {
+    controlling = whole_file(out).find("state: controlling") != std::string::npos;
+    drivers::sleep_until_ns(drivers::monotonic_now_ns() + 10'000'000);
+  }
+  ASSERT_TRUE(controlling) << whole_file(out);
+  ChildProcess streamer;
+  ASSERT_TRUE(streamer.start(
+      {BIRP_LEADER_PATH, "--interface", interface_, "--file", leader, "--rate", "100"},
+      path("leader.log")));
+  EXPECT_EQ(runtime.wait(std::chrono::seconds(90)), 0) << whole_file(out);
+  EXPECT_EQ(streamer.stop(), 0);
+  EXPECT_EQ(sim.stop(), 0);
+  drivers::sleep_until_ns(drivers::monotonic_now_ns() + 300'000'000);
+  EXPECT_EQ(candump.stop(), 0);
+  std::printf("%s", whole_file(out).c_str());
+  EXPECT_EQ(run("cp " + recording + " " + path("candump.log")), 0);  // for inspection
+
+  // The bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
+  const std::string final_targets = path("final_targets.csv");
+  EXPECT_EQ(run(std::string("/usr/bin/python3 ") + BIRP_VCAN_SOURCE_DIR +
+                "/check_runtime_candump.py --candump " + recording + " --runtime-log " + log +
+                " --final-out " + final_targets),
+            0);
+
+  // The runtime's log: brought up, tracked to the end of the phase, shut down.
+  const RuntimeLog entries(log);
+  ASSERT_GT(entries.rows.size(), 100U);
+  EXPECT_GT(entries.count("arm_phase", "ready"), 0U);
+  EXPECT_GT(entries.count("status", "tracking"), 100U);
+  EXPECT_GT(entries.count("status", "finished"), 0U) << "the phase never completed";
+  EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
+  EXPECT_EQ(entries.count("status", "holding: non-finite value"), 0U);
+
+  // Where it ended: the last enabled targets on the bus, through CURI's right-arm kinematics,
+  // against the runtime's last commanded hand position and the offline motion's end.
+  const std::vector<double> q = numbers(last_line(final_targets));
+  ASSERT_EQ(q.size(), 7U);
+  RigidTransform<double> hand;
+  ASSERT_EQ(forward_kinematics(chains_[index(Arm::Right)],
+                               Vec<double, 7>(q[0], q[1], q[2], q[3], q[4], q[5], q[6]), hand),
+            Status::Ok);
+  std::size_t last_controlled = entries.rows.size() - 1;
+  while (last_controlled > 0 && entries.rows[last_controlled].at("status") != "finished")
+    --last_controlled;
+  const Vec<double, 3> commanded = entries.position(last_controlled, "cmd");
+  const Vec<double, 3> reference = entries.position(last_controlled, "ref");
+  const std::vector<double> offline = numbers(last_line(motion));
+  ASSERT_EQ(offline.size(), 8U);
+  const Vec<double, 3> offline_end(offline[5], offline[6], offline[7]);
+  // The targets are the IK of the commanded position (to 1e-5 m, 8 iterations per cycle):
+  // the bus carries it to the encoder resolution (1.2e-7 rad, ~1e-7 m at the hand).
+  EXPECT_LT((hand.translation - commanded).norm(), 1e-4);
+  // Finished means settled on the phase-1 reference; the offline motion ends on the same
+  // reference, both Riccati trackers of it with the same costs.
+  EXPECT_LT((commanded - reference).norm(), 0.01);
+  EXPECT_LT((hand.translation - offline_end).norm(), 0.01)
+      << "arm " << hand.translation.transpose() << ", offline " << offline_end.transpose()
+      << ", reference " << reference.transpose();
+  std::printf("final hand %s, commanded %s, reference %s, offline end %s\n",
+              vector_text(hand.translation).c_str(), vector_text(commanded).c_str(),
+              vector_text(reference).c_str(), vector_text(offline_end).c_str());
+}
+
+// Refused before any frame: a corrupt blob, and a cycle the bus cannot carry.
+TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
+  std::string blob = whole_file(std::string(BIRP_VCAN_SOURCE_DIR) + "/../golden/model_v1_d3.birp");
+  ASSERT_GT(blob.size(), 100U);
+  const std::string good = path("golden.birp");
+  const std::string corrupt = path("corrupt.birp");
+  std::ofstream(good, std::ios::binary)
+      .write(blob.data(), static_cast<std::streamsize>(blob.size()));
+  blob[blob.size() / 2] = static_cast<char>(blob[blob.size() / 2] ^ 0x5A);
+  std::ofstream(corrupt, std::ios::binary)
+      .write(blob.data(), static_cast<std::streamsize>(blob.size()));
+  struct Case {
+    std::string command;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {runtime_command(corrupt, {"--start-left 0.6,0.2,1.0"}), "is not a valid model blob"},
+      {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
+                              "--cycle-us 1000"}),
+       "does not fit the bus"}};
+  for (const Case& c : cases) {
+    ChildProcess candump;
+    const std::string recording = testing::local_path("runtime_refused.candump.log");
+    testing::start_recording(candump, bus_, interface_, recording);
+    const std::string out = path("refused.txt");
+    EXPECT_EQ(run(c.command + " > " + out + " 2>&1"), 2) << c.command;
+    drivers::sleep_until_ns(drivers::monotonic_now_ns() + 300'000'000);
+    EXPECT_EQ(candump.stop(), 0);
+    const std::string said = whole_file(out);
+    EXPECT_NE(said.find(c.message), std::string::npos) << said;
+    std::ifstream frames(recording);
+    std::size_t lines = 0;
+    for (std::string line; std::getline(frames, line); ++lines)
+      EXPECT_NE(line.find("1BADCAFE#"), std::string::npos) << "a frame was sent: " << line;
+    EXPECT_GT(lines, 0U);
+  }
+}
+
+}  // namespace
+}  // namespace birp::runtime
