@@ -169,6 +169,7 @@ bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
   if (leader > 0.0) std::printf(" + leader %.1f %% at %.0f Hz", 100.0 * leader, o.leader_rate_hz);
   std::printf(" of %u bit/s; limit %.0f %%\n", o.bitrate, 100.0 * config.max_bus_load);
   if (s == drivers::Status::DoesNotFit || total > config.max_bus_load) {
+    std::fflush(stdout);  // the numbers above first
     std::fprintf(stderr,
                  "error: this configuration does not fit the bus: worst case %.1f %% > %.0f %% "
                  "(lengthen --cycle-us or raise --bitrate)\n",

@@ -262,8 +262,12 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   // The targets are the IK of the commanded position (to 1e-5 m, 8 iterations per cycle):
   // the bus carries it to the encoder resolution (1.2e-7 rad, ~1e-7 m at the hand).
   EXPECT_LT((hand.translation - commanded).norm(), 1e-4);
-  // Finished means settled on the phase-1 reference; the offline motion ends on the same
-  // reference, both Riccati trackers of it with the same costs.
+  // Finished means settled on the phase-1 reference; the offline motion ends near the same
+  // reference: both are Riccati trackers of it with the same costs, the runtime's over a
+  // receding 50-step (1.5 s) horizon with the leader as it arrived (classic frames quantise it
+  // to 0.1 mm), the offline one over the whole motion with the exact leader. Measured: 2-3 mm
+  // (hand to offline end); 1 cm is a few times that and far below the 32 cm the hand travels and
+  // the 5.6 cm the leader's end moved.
   EXPECT_LT((commanded - reference).norm(), 0.01);
   EXPECT_LT((hand.translation - offline_end).norm(), 0.01)
       << "arm " << hand.translation.transpose() << ", offline " << offline_end.transpose()
