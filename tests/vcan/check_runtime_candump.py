@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Checks a candump -L recording of a birp-runtime run against the runtime's own log,
-independently of the project's decoders: NMT and controlword sequences (bring-up, orderly
-shutdown), every drive enabled, the RPDO target positions of every controlled cycle in the
+independently of the project's decoders: NMT and controlword sequences (bring-up, then an
+orderly shutdown, or with --fault-node the drive's EMCY and the others quick-stopped), every
+drive enabled, the RPDO target positions of every controlled cycle in the
 log found in order on the bus, and the last enabled targets written out in radians."""
 import argparse
 import csv
@@ -23,6 +24,7 @@ def main():
     parser.add_argument("--runtime-log", required=True)
     parser.add_argument("--nodes", type=int, default=7)
     parser.add_argument("--final-out", required=True, help="last enabled targets, rad, one line")
+    parser.add_argument("--fault-node", type=int, default=0, help="the drive that raised EMCY")
     args = parser.parse_args()
     problems = []
     nodes = range(1, args.nodes + 1)
@@ -31,6 +33,7 @@ def main():
     rpdo = defaultdict(list)   # node -> [(controlword, target counts)]
     enabled_seen = set()       # nodes whose statusword said operation enabled
     syncs = 0
+    emcy = set()               # nodes that sent an EMCY
     vectors = []               # per SYNC: each node's latest RPDO before it
     latest = {}
     with open(args.candump) as log:
@@ -45,6 +48,8 @@ def main():
             can_id, payload = int(ident, 16), bytes.fromhex(data)
             if can_id == 0x000 and len(payload) == 2:
                 nmt.append((payload[0], payload[1]))
+            elif 0x080 < can_id <= 0x080 + args.nodes and len(payload) == 8:
+                emcy.add(can_id - 0x080)
             elif can_id == 0x080:
                 syncs += 1
                 if len(latest) == args.nodes:
@@ -63,10 +68,22 @@ def main():
             problems.append(f"node {node}: NMT sequence {[hex(c) for c in commands]}")
         words = [w for w, _ in rpdo[node]]
         changes = [w for i, w in enumerate(words) if i == 0 or w != words[i - 1]]
-        if changes != [0x0000, 0x0006, 0x0007, 0x000F, 0x0007, 0x0006, 0x0000]:
+        bring_up = [0x0000, 0x0006, 0x0007, 0x000F]
+        if not args.fault_node:
+            ok = changes == bring_up + [0x0007, 0x0006, 0x0000]
+        elif node == args.fault_node:
+            ok = changes[:4] == bring_up
+        else:
+            ok = changes[:4] == bring_up and changes[-1:] == [0x0002]  # quick stop
+        if not ok:
             problems.append(f"node {node}: controlword changes {[hex(w) for w in changes]}")
         if node not in enabled_seen:
             problems.append(f"node {node}: never reported operation enabled")
+
+    if args.fault_node and emcy != {args.fault_node}:
+        problems.append(f"EMCY from nodes {sorted(emcy)}, expected node {args.fault_node}")
+    if not args.fault_node and emcy:
+        problems.append(f"EMCY from nodes {sorted(emcy)}")
 
     # The log's controlled cycles, in order, among the enabled per-SYNC target vectors (the
     # runtime rounds radians to counts; 1 count of slack for the last digit of the log).

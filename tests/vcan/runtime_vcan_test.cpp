@@ -124,47 +124,38 @@ class RuntimeOnVcan : public ::testing::Test {
     return command;
   }
 
-  std::string interface_;
-  drivers::SocketCanBus bus_;
-  CuriChains chains_{};
-};
-
-TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
-  const std::string birp = BIRP_CLI_PATH;
-  const std::string demos = path("demos.csv");
-  const std::string model = path("model.birp");
-  ASSERT_EQ(run(birp + " synth pouring -o " + demos + " > /dev/null"), 0);
-  ASSERT_EQ(run(birp + " fit " + demos + " -o " + model +
-                " --coordination repr --left-frames start,end --right-frames start,relative" +
-                " > /dev/null"),
-            0);
-
-  // The follower (right) arm starts at the pouring demonstrations' nominal right-hand start
-  // (offline/src/synthetic_demonstrations.cpp), reached by IK from the ready posture.
-  IkResult<double, 7> ik;
-  ASSERT_EQ(solve_ik(chains_[index(Arm::Right)], IkTarget<double>{{0.65, -0.25, 1.00}, {}, false},
-                     curi_ready_posture(Arm::Right), IkOptions<double, 7>{}, ik),
-            Status::Ok);
-  RigidTransform<double> start_pose;
-  ASSERT_EQ(forward_kinematics(chains_[index(Arm::Right)], ik.q, start_pose), Status::Ok);
-  const std::string start_right = vector_text(start_pose.translation);
-  const std::string limits = path("limits.csv");
-  ASSERT_TRUE(write_right_arm_limits(limits, ik.q));
-
-  // The leader's end moved from the demonstrations' mean, the follower generated offline.
-  const std::string motion = path("motion.csv");
-  const std::string leader = path("leader.csv");
-  ASSERT_EQ(
-      run(birp + " generate " + model + " --task " + path("model.task.json") + " --start-right " +
-          start_right + " --end-left 0.80,0.02,1.06" + " --mode leader-follower --leader left -o " +
-          motion + " --leader-csv " + leader + " > /dev/null"),
-      0);
-  // The leader then stays where it ended (birp-leader stops at the file's end): the follower
-  // gets time to finish whatever stalls the emulated machine caused.
-  const std::vector<double> end = numbers(last_line(leader));
-  ASSERT_EQ(end.size(), 8U);
-  {
-    std::ofstream padded(leader, std::ios::app);
+  // The pouring task, learnt at test time: `birp synth pouring` -> `birp fit` (the right arm
+  // follows the left one through the relative frame) -> `birp generate` with the leader's end
+  // moved from the demonstrations' mean. The follower (right) arm starts at the demonstrations'
+  // nominal right-hand start (offline/src/synthetic_demonstrations.cpp), reached by IK from
+  // the ready posture; the simulated arm starts there.
+  void prepare_pouring() {
+    const std::string birp = BIRP_CLI_PATH;
+    const std::string demos = path("demos.csv");
+    model_ = path("model.birp");
+    ASSERT_EQ(run(birp + " synth pouring -o " + demos + " > /dev/null"), 0);
+    ASSERT_EQ(run(birp + " fit " + demos + " -o " + model_ +
+                  " --coordination repr --left-frames start,end --right-frames start,relative" +
+                  " > /dev/null"),
+              0);
+    IkResult<double, 7> ik;
+    ASSERT_EQ(solve_ik(chains_[index(Arm::Right)], IkTarget<double>{{0.65, -0.25, 1.00}, {}, false},
+                       curi_ready_posture(Arm::Right), IkOptions<double, 7>{}, ik),
+              Status::Ok);
+    RigidTransform<double> start_pose;
+    ASSERT_EQ(forward_kinematics(chains_[index(Arm::Right)], ik.q, start_pose), Status::Ok);
+    start_right_ = vector_text(start_pose.translation);
+    ASSERT_TRUE(write_right_arm_limits(path("limits.csv"), ik.q));
+    ASSERT_EQ(run(birp + " generate " + model_ + " --task " + path("model.task.json") +
+                  " --start-right " + start_right_ + " --end-left 0.80,0.02,1.06" +
+                  " --mode leader-follower --leader left -o " + motion_ + " --leader-csv " +
+                  leader_ + " > /dev/null"),
+              0);
+    // The leader then stays where it ended (birp-leader stops at the file's end): the follower
+    // gets time to finish whatever stalls the emulated machine caused.
+    const std::vector<double> end = numbers(last_line(leader_));
+    ASSERT_EQ(end.size(), 8U);
+    std::ofstream padded(leader_, std::ios::app);
     padded.precision(17);
     for (int k = 1; k <= 50; ++k) {
       padded << end[0] + 0.1 * k;
@@ -174,68 +165,93 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
     }
   }
 
-  ChildProcess candump;
-  const std::string recording = testing::local_path("runtime.candump.log");
-  testing::start_recording(candump, bus_, interface_, recording);
-  ChildProcess sim;
-  ASSERT_TRUE(sim.start({BIRP_SIM_ARM_PATH, "--interface", interface_, "--limits", limits},
-                        path("sim.log")));
-  ASSERT_TRUE(testing::wait_for_boot_ups(bus_, 1, 7, 20'000'000'000));
-
-  // Watchdogs with room for an emulated machine's stalls, as in the arm tests.
-  const std::string log = path("log.csv");
-  const std::string out = path("out.txt");
-  ChildProcess runtime;
-  std::vector<std::string> argv{BIRP_RUNTIME_PATH,
-                                model,
-                                "--follower-bus",
-                                interface_,
-                                "--leader-bus",
-                                interface_,
-                                "--arm",
-                                "right",
-                                "--start-right",
-                                start_right,
-                                "--duration",
-                                "8",
-                                "--log",
-                                log,
-                                "--stale-ms",
-                                "200",
-                                "--heartbeat-ms",
-                                "200",
-                                "--heartbeat-timeout-ms",
-                                "450",
-                                "--feedback-miss-limit",
-                                "50"};
-  ASSERT_TRUE(runtime.start(argv, out));
-  bool controlling = false;
-  for (int i = 0; i < 3000 && !controlling && runtime.running(); ++i) {
-    controlling = whole_file(out).find("state: controlling") != std::string::npos;
-    drivers::sleep_until_ns(drivers::monotonic_now_ns() + 10'000'000);
+  // candump recording, then the simulated arm (extra options such as --fault) booted.
+  void start_bus(const std::vector<std::string>& sim_options = {}) {
+    testing::start_recording(candump_, bus_, interface_, recording_);
+    std::vector<std::string> argv{BIRP_SIM_ARM_PATH, "--interface", interface_, "--limits",
+                                  path("limits.csv")};
+    argv.insert(argv.end(), sim_options.begin(), sim_options.end());
+    ASSERT_TRUE(sim_.start(argv, path("sim.log")));
+    ASSERT_TRUE(testing::wait_for_boot_ups(bus_, 1, 7, 20'000'000'000));
   }
-  ASSERT_TRUE(controlling) << whole_file(out);
-  ChildProcess streamer;
-  ASSERT_TRUE(streamer.start(
-      {BIRP_LEADER_PATH, "--interface", interface_, "--file", leader, "--rate", "100"},
-      path("leader.log")));
-  EXPECT_EQ(runtime.wait(std::chrono::seconds(90)), 0) << whole_file(out);
-  EXPECT_EQ(streamer.stop(), 0);
-  EXPECT_EQ(sim.stop(), 0);
-  drivers::sleep_until_ns(drivers::monotonic_now_ns() + 300'000'000);
-  EXPECT_EQ(candump.stop(), 0);
-  std::printf("%s", whole_file(out).c_str());
-  EXPECT_EQ(run("cp " + recording + " " + path("candump.log")), 0);  // for inspection
 
+  // birp-runtime with watchdogs that leave room for an emulated machine's stalls (as in the
+  // arm tests), until it says it controls; then the leader's stream.
+  void start_runtime_and_leader(const std::vector<std::string>& extra) {
+    std::vector<std::string> argv{BIRP_RUNTIME_PATH,
+                                  model_,
+                                  "--follower-bus",
+                                  interface_,
+                                  "--leader-bus",
+                                  interface_,
+                                  "--arm",
+                                  "right",
+                                  "--start-right",
+                                  start_right_,
+                                  "--log",
+                                  log_,
+                                  "--stale-ms",
+                                  "200",
+                                  "--heartbeat-ms",
+                                  "200",
+                                  "--heartbeat-timeout-ms",
+                                  "450",
+                                  "--feedback-miss-limit",
+                                  "50"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    ASSERT_TRUE(runtime_.start(argv, out_));
+    bool controlling = false;
+    for (int i = 0; i < 3000 && !controlling && runtime_.running(); ++i) {
+      controlling = whole_file(out_).find("state: controlling") != std::string::npos;
+      drivers::sleep_until_ns(drivers::monotonic_now_ns() + 10'000'000);
+    }
+    ASSERT_TRUE(controlling) << whole_file(out_);
+    ASSERT_TRUE(streamer_.start(
+        {BIRP_LEADER_PATH, "--interface", interface_, "--file", leader_, "--rate", "100"},
+        path("leader.log")));
+  }
+
+  // After the runtime ended: the peers stopped, the recording complete and checked by
+  // check_runtime_candump.py (extra: e.g. --fault-node N).
+  int stop_and_check_bus(const std::string& extra = {}) {
+    EXPECT_EQ(streamer_.stop(), 0);
+    EXPECT_EQ(sim_.stop(), 0);
+    drivers::sleep_until_ns(drivers::monotonic_now_ns() + 300'000'000);
+    EXPECT_EQ(candump_.stop(), 0);
+    std::printf("%s", whole_file(out_).c_str());
+    EXPECT_EQ(run("cp " + recording_ + " " + path("candump.log")), 0);  // for inspection
+    return run(std::string("/usr/bin/python3 ") + BIRP_VCAN_SOURCE_DIR +
+               "/check_runtime_candump.py --candump " + recording_ + " --runtime-log " + log_ +
+               " --final-out " + final_targets_ + " " + extra);
+  }
+
+  std::string interface_;
+  drivers::SocketCanBus bus_;
+  CuriChains chains_{};
+  std::string model_;
+  std::string start_right_;
+  const std::string motion_ = path("motion.csv");
+  const std::string leader_ = path("leader.csv");
+  const std::string log_ = path("log.csv");
+  const std::string out_ = path("out.txt");
+  const std::string final_targets_ = path("final_targets.csv");
+  const std::string recording_ = testing::local_path("runtime.candump.log");
+  ChildProcess candump_;
+  ChildProcess sim_;
+  ChildProcess runtime_;
+  ChildProcess streamer_;
+};
+
+TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
+  prepare_pouring();
+  start_bus();
+  start_runtime_and_leader({"--duration", "8"});
+  EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 0) << whole_file(out_);
   // The bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
-  const std::string final_targets = path("final_targets.csv");
-  EXPECT_EQ(run(std::string("/usr/bin/python3 ") + BIRP_VCAN_SOURCE_DIR +
-                "/check_runtime_candump.py --candump " + recording + " --runtime-log " + log +
-                " --final-out " + final_targets),
-            0);
+  EXPECT_EQ(stop_and_check_bus(), 0);
 
   // The runtime's log: brought up, tracked to the end of the phase, shut down.
-  const RuntimeLog entries(log);
+  const RuntimeLog entries(log_);
   ASSERT_GT(entries.rows.size(), 100U);
   EXPECT_GT(entries.count("arm_phase", "ready"), 0U);
   EXPECT_GT(entries.count("status", "tracking"), 100U);
@@ -245,7 +261,7 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
 
   // Where it ended: the last enabled targets on the bus, through CURI's right-arm kinematics,
   // against the runtime's last commanded hand position and the offline motion's end.
-  const std::vector<double> q = numbers(last_line(final_targets));
+  const std::vector<double> q = numbers(last_line(final_targets_));
   ASSERT_EQ(q.size(), 7U);
   RigidTransform<double> hand;
   ASSERT_EQ(forward_kinematics(chains_[index(Arm::Right)],
@@ -256,7 +272,7 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
     --last_controlled;
   const Vec<double, 3> commanded = entries.position(last_controlled, "cmd");
   const Vec<double, 3> reference = entries.position(last_controlled, "ref");
-  const std::vector<double> offline = numbers(last_line(motion));
+  const std::vector<double> offline = numbers(last_line(motion_));
   ASSERT_EQ(offline.size(), 8U);
   const Vec<double, 3> offline_end(offline[5], offline[6], offline[7]);
   // The targets are the IK of the commanded position (to 1e-5 m, 8 iterations per cycle):
@@ -275,6 +291,33 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   std::printf("final hand %s, commanded %s, reference %s, offline end %s\n",
               vector_text(hand.translation).c_str(), vector_text(commanded).c_str(),
               vector_text(reference).c_str(), vector_text(offline_end).c_str());
+}
+
+TEST_F(RuntimeOnVcan, SigtermShutsTheArmDownInOrder) {
+  prepare_pouring();
+  start_bus();
+  start_runtime_and_leader({});  // no --duration: until a signal
+  drivers::sleep_until_ns(drivers::monotonic_now_ns() + 1'500'000'000);
+  ASSERT_TRUE(runtime_.running()) << whole_file(out_);
+  EXPECT_EQ(runtime_.stop(), 0) << whole_file(out_);  // SIGTERM, then its exit status
+  EXPECT_EQ(stop_and_check_bus(), 0);  // includes the disable and NMT pre-operational sequence
+  EXPECT_NE(whole_file(out_).find("summary: ok"), std::string::npos);
+  const RuntimeLog entries(log_);
+  EXPECT_GT(entries.count("status", "tracking"), 0U);
+  EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
+}
+
+TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZero) {
+  prepare_pouring();
+  start_bus({"--fault", "emcy:4@300"});  // joint 4 raises EMCY 300 SYNCs into operation
+  start_runtime_and_leader({"--duration", "30"});
+  EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 1) << whole_file(out_);
+  EXPECT_EQ(stop_and_check_bus("--fault-node 4"), 0);
+  const std::string said = whole_file(out_);
+  EXPECT_NE(said.find("FAILED: drive fault (emergency at joint 4)"), std::string::npos) << said;
+  const RuntimeLog entries(log_);
+  EXPECT_GT(entries.count("arm_phase", "faulted"), 0U);
+  EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
 }
 
 // Refused before any frame: a corrupt blob, and a cycle the bus cannot carry.
