@@ -14,7 +14,9 @@ namespace birp::testing {
 // Starts candump -L and waits until it demonstrably records (a marker frame shows up).
 inline void start_recording(ChildProcess& candump, drivers::SocketCanBus& bus,
                             const std::string& interface, const std::string& log) {
-  ASSERT_TRUE(candump.start({"candump", "-L", interface}, log));
+  // An 8 MB receive buffer (seconds of traffic): a stalled emulated machine must not make
+  // candump drop what it is there to witness.
+  ASSERT_TRUE(candump.start({"candump", "-L", "-r", "8388608", interface}, log));
   drivers::CanFrame marker;
   marker.id = 0x1BADCAFE;  // extended: outside every CANopen identifier
   marker.extended = true;

@@ -16,6 +16,7 @@
 
 #include "candump_recording.hpp"
 #include "child_process.hpp"
+#include "runtime_bus_check.hpp"
 #include "vcan_environment.hpp"
 
 namespace birp::runtime {
@@ -114,7 +115,11 @@ class RuntimeOnVcan : public ::testing::Test {
     return static_cast<bool>(file);
   }
 
-  std::string path(const std::string& name) const { return output_path("runtime_" + name); }
+  // Each test's files apart, kept for inspection.
+  static std::string path(const std::string& name) {
+    return output_path(
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name);
+  }
 
   std::string runtime_command(const std::string& model, const std::vector<std::string>& extra) {
     std::string command = std::string(BIRP_RUNTIME_PATH) + " " + model + " --follower-bus " +
@@ -211,18 +216,33 @@ class RuntimeOnVcan : public ::testing::Test {
         path("leader.log")));
   }
 
-  // After the runtime ended: the peers stopped, the recording complete and checked by
-  // check_runtime_candump.py (extra: e.g. --fault-node N).
-  int stop_and_check_bus(const std::string& extra = {}) {
+  // After the runtime ended: the peers stopped, the recording complete and checked against
+  // the runtime's log (fault_node: the drive expected to raise EMCY).
+  testing::RuntimeBusCheck stop_and_check_bus(int fault_node = 0) {
     EXPECT_EQ(streamer_.stop(), 0);
     EXPECT_EQ(sim_.stop(), 0);
     drivers::sleep_until_ns(drivers::monotonic_now_ns() + 300'000'000);
     EXPECT_EQ(candump_.stop(), 0);
     std::printf("%s", whole_file(out_).c_str());
     EXPECT_EQ(run("cp " + recording_ + " " + path("candump.log")), 0);  // for inspection
-    return run(std::string("/usr/bin/python3 ") + BIRP_VCAN_SOURCE_DIR +
-               "/check_runtime_candump.py --candump " + recording_ + " --runtime-log " + log_ +
-               " --final-out " + final_targets_ + " " + extra);
+    const RuntimeLog entries(log_);
+    std::vector<std::array<double, 7>> controlled;
+    for (const auto& row : entries.rows) {
+      const std::string& status = row.at("status");
+      if (row.at("arm_phase") != "operation enabled" || status == "not started") continue;
+      std::array<double, 7>& q = controlled.emplace_back();
+      for (std::size_t j = 0; j < 7; ++j)
+        q[j] = std::stod(row.at("target_q" + std::to_string(j + 1)));
+    }
+    testing::RuntimeBusCheck check =
+        testing::check_runtime_recording(recording_, controlled, fault_node);
+    std::printf(
+        "bus check: %zu SYNCs, %zu with every drive enabled, %zu/%zu logged cycles "
+        "matched, %zu problems\n",
+        check.syncs, check.enabled_syncs, check.matched, check.logged, check.problems.size());
+    for (std::size_t i = 0; i < check.problems.size() && i < 20; ++i)
+      ADD_FAILURE() << check.problems[i];
+    return check;
   }
 
   std::string interface_;
@@ -234,7 +254,6 @@ class RuntimeOnVcan : public ::testing::Test {
   const std::string leader_ = path("leader.csv");
   const std::string log_ = path("log.csv");
   const std::string out_ = path("out.txt");
-  const std::string final_targets_ = path("final_targets.csv");
   const std::string recording_ = testing::local_path("runtime.candump.log");
   ChildProcess candump_;
   ChildProcess sim_;
@@ -248,7 +267,7 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   start_runtime_and_leader({"--duration", "8"});
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 0) << whole_file(out_);
   // The bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
-  EXPECT_EQ(stop_and_check_bus(), 0);
+  const testing::RuntimeBusCheck bus = stop_and_check_bus();
 
   // The runtime's log: brought up, tracked to the end of the phase, shut down.
   const RuntimeLog entries(log_);
@@ -261,7 +280,7 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
 
   // Where it ended: the last enabled targets on the bus, through CURI's right-arm kinematics,
   // against the runtime's last commanded hand position and the offline motion's end.
-  const std::vector<double> q = numbers(last_line(final_targets_));
+  const std::vector<double>& q = bus.final_targets;
   ASSERT_EQ(q.size(), 7U);
   RigidTransform<double> hand;
   ASSERT_EQ(forward_kinematics(chains_[index(Arm::Right)],
@@ -300,7 +319,7 @@ TEST_F(RuntimeOnVcan, SigtermShutsTheArmDownInOrder) {
   drivers::sleep_until_ns(drivers::monotonic_now_ns() + 1'500'000'000);
   ASSERT_TRUE(runtime_.running()) << whole_file(out_);
   EXPECT_EQ(runtime_.stop(), 0) << whole_file(out_);  // SIGTERM, then its exit status
-  EXPECT_EQ(stop_and_check_bus(), 0);  // includes the disable and NMT pre-operational sequence
+  (void)stop_and_check_bus();  // includes the disable and NMT pre-operational sequence
   EXPECT_NE(whole_file(out_).find("summary: ok"), std::string::npos);
   const RuntimeLog entries(log_);
   EXPECT_GT(entries.count("status", "tracking"), 0U);
@@ -312,7 +331,7 @@ TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZer
   start_bus({"--fault", "emcy:4@300"});  // joint 4 raises EMCY 300 SYNCs into operation
   start_runtime_and_leader({"--duration", "30"});
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 1) << whole_file(out_);
-  EXPECT_EQ(stop_and_check_bus("--fault-node 4"), 0);
+  (void)stop_and_check_bus(4);
   const std::string said = whole_file(out_);
   EXPECT_NE(said.find("FAILED: drive fault (emergency at joint 4)"), std::string::npos) << said;
   const RuntimeLog entries(log_);
