@@ -25,6 +25,15 @@ target_compile_definitions(vcan_runtime_tests PRIVATE
   BIRP_RUNTIME_PATH="$<TARGET_FILE:birp-runtime>"
   BIRP_CLI_PATH="$<TARGET_FILE:birp_cli>")
 add_dependencies(vcan_runtime_tests birp-runtime birp_cli)
+# The control period of the end-to-end test: CURI's 4 ms, but 10 ms in the arm64 VM, whose one
+# emulated Cortex-A53 runs the runtime, the simulated arm's 7 drives and candump together, about
+# 2.5 times slower than the amd64 VM: at 4 ms the SCHED_FIFO runtime starved the simulated arm
+# (most SYNCs dropped from its socket).
+if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
+  target_compile_definitions(vcan_runtime_tests PRIVATE BIRP_VCAN_RUNTIME_CYCLE_US="10000")
+else()
+  target_compile_definitions(vcan_runtime_tests PRIVATE BIRP_VCAN_RUNTIME_CYCLE_US="4000")
+endif()
 
 function(birp_vcan_test name)
   add_test(NAME vcan.${name} COMMAND ${BIRP_VCAN_RUN} --share ${BIRP_VCAN_OUTPUT} -- ${ARGN}
@@ -36,5 +45,15 @@ birp_vcan_test(socket_can $<TARGET_FILE:vcan_socket_can_tests>)
 birp_vcan_test(arm $<TARGET_FILE:vcan_arm_tests>)
 birp_vcan_test(leader $<TARGET_FILE:vcan_leader_tests>)
 birp_vcan_test(runtime $<TARGET_FILE:vcan_runtime_tests>)
+# The aarch64 build runs the end-to-end runtime test in the arm64 VM (Debian's arm64 kernel on an
+# emulated Cortex-A53) with the cross-built programs and the VM's own can-utils. Labelled
+# vm-arm64, not vcan: the cross test presets leave out vcan, the tests of the host's architecture.
+if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
+  add_test(NAME vm-arm64.runtime
+           COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 2400 --share ${BIRP_VCAN_OUTPUT} --
+                   $<TARGET_FILE:vcan_runtime_tests>
+           WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
+  set_tests_properties(vm-arm64.runtime PROPERTIES LABELS vm-arm64 TIMEOUT 2500)
+endif()
 birp_vcan_test(python_master /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_master.py
                --sim $<TARGET_FILE:birp-sim-arm>)

@@ -48,8 +48,7 @@ TEST_F(ArmOnVcan, BringsUpStreamsAndShutsDownRecordedByCandump) {
   const std::uint64_t syncs = master_.counters().cycles;
   EXPECT_EQ(master_.counters().malformed, 0U);
   EXPECT_EQ(master_.counters().tx_failures, 0U);
-  sleep_until_ns(monotonic_now_ns() + 300'000'000);
-  EXPECT_EQ(candump.stop(), 0);
+  testing::stop_recording(candump, bus_, log);
   const std::string command = std::string("/usr/bin/python3 ") + BIRP_VCAN_SOURCE_DIR +
                               "/check_candump.py --log " + log + " --targets " + targets_path +
                               " --nodes 7 --syncs " + std::to_string(syncs);

@@ -10,7 +10,7 @@ import sys
 from collections import defaultdict
 
 LINE = re.compile(r"^\((\d+\.\d+)\) (\S+) ([0-9A-F]+)#(#?)([0-9A-F]*)$")
-MARKER = 0x1BADCAFE
+MARKERS = (0x1BADCAFE, 0x1BADCAFF)  # the recording's start and end (candump_recording.hpp)
 EXPECTED_LENGTH = {"nmt": 2, "sync": 0, "emcy": 8, "tpdo": 6, "rpdo": 6, "sdo_tx": 8, "sdo_rx": 8,
                    "heartbeat": 1}
 # What our master must configure on every drive (index, subindex) -> value.
@@ -49,7 +49,7 @@ def main():
                 continue
             _, _, ident, fd, data = match.groups()
             can_id = int(ident, 16)
-            if len(ident) == 8 and can_id == MARKER:
+            if len(ident) == 8 and can_id in MARKERS:
                 continue
             if fd or len(ident) != 3:
                 problems.append(f"line {number}: unexpected FD or extended frame {ident}")

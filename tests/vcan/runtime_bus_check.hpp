@@ -109,8 +109,10 @@ inline RuntimeBusCheck check_runtime_recording(
     }
     if (!ok) {
       std::string text = name + "controlword changes";
-      for (const int w : changes)
-        text += " " + std::to_string(w);
+      for (const int w : changes) {
+        text += ' ';  // appended piecewise: GCC 12 -O2 misreads " " + to_string() (-Wrestrict)
+        text += std::to_string(w);
+      }
       check.problems.push_back(text);
     }
     if (enabled_seen.count(node) == 0)

@@ -162,7 +162,7 @@ class RuntimeOnVcan : public ::testing::Test {
     ASSERT_EQ(end.size(), 8U);
     std::ofstream padded(leader_, std::ios::app);
     padded.precision(17);
-    for (int k = 1; k <= 50; ++k) {
+    for (int k = 1; k <= 100; ++k) {  // 10 s
       padded << end[0] + 0.1 * k;
       for (std::size_t i = 1; i < end.size(); ++i)
         padded << "," << end[i];
@@ -180,8 +180,9 @@ class RuntimeOnVcan : public ::testing::Test {
     ASSERT_TRUE(testing::wait_for_boot_ups(bus_, 1, 7, 20'000'000'000));
   }
 
-  // birp-runtime with watchdogs that leave room for an emulated machine's stalls (as in the
-  // arm tests), until it says it controls; then the leader's stream.
+  // birp-runtime until it says it controls; then the leader's stream. The watchdogs leave room
+  // for an emulated machine's stalls (the arm64 VM on a loaded host stalled the simulated arm
+  // past 200 ms): their reactions are the drivers' tests' subject; here a fault is an EMCY.
   void start_runtime_and_leader(const std::vector<std::string>& extra) {
     std::vector<std::string> argv{BIRP_RUNTIME_PATH,
                                   model_,
@@ -195,14 +196,16 @@ class RuntimeOnVcan : public ::testing::Test {
                                   start_right_,
                                   "--log",
                                   log_,
+                                  "--cycle-us",
+                                  BIRP_VCAN_RUNTIME_CYCLE_US,
                                   "--stale-ms",
                                   "200",
                                   "--heartbeat-ms",
-                                  "200",
+                                  "400",
                                   "--heartbeat-timeout-ms",
-                                  "450",
+                                  "1000",
                                   "--feedback-miss-limit",
-                                  "50"};
+                                  "250"};
     argv.insert(argv.end(), extra.begin(), extra.end());
     ASSERT_TRUE(runtime_.start(argv, out_));
     bool controlling = false;
@@ -221,8 +224,7 @@ class RuntimeOnVcan : public ::testing::Test {
   testing::RuntimeBusCheck stop_and_check_bus(int fault_node = 0) {
     EXPECT_EQ(streamer_.stop(), 0);
     EXPECT_EQ(sim_.stop(), 0);
-    drivers::sleep_until_ns(drivers::monotonic_now_ns() + 300'000'000);
-    EXPECT_EQ(candump_.stop(), 0);
+    testing::stop_recording(candump_, bus_, recording_);
     std::printf("%s", whole_file(out_).c_str());
     EXPECT_EQ(run("cp " + recording_ + " " + path("candump.log")), 0);  // for inspection
     const RuntimeLog entries(log_);
@@ -264,7 +266,10 @@ class RuntimeOnVcan : public ::testing::Test {
 TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   prepare_pouring();
   start_bus();
-  start_runtime_and_leader({"--duration", "8"});
+  // 12 s: the phase advances one period per cycle, and an emulated machine's overruns (500 in
+  // 8 s in the arm64 VM) leave fewer cycles than the wall clock says; 3 s of motion then need
+  // 6-8 s of cycles to settle (Finished).
+  start_runtime_and_leader({"--duration", "12"});
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 0) << whole_file(out_);
   // The bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
   const testing::RuntimeBusCheck bus = stop_and_check_bus();
@@ -365,14 +370,13 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
     testing::start_recording(candump, bus_, interface_, recording);
     const std::string out = path("refused.txt");
     EXPECT_EQ(run(c.command + " > " + out + " 2>&1"), 2) << c.command;
-    drivers::sleep_until_ns(drivers::monotonic_now_ns() + 300'000'000);
-    EXPECT_EQ(candump.stop(), 0);
+    testing::stop_recording(candump, bus_, recording);
     const std::string said = whole_file(out);
     EXPECT_NE(said.find(c.message), std::string::npos) << said;
     std::ifstream frames(recording);
     std::size_t lines = 0;
     for (std::string line; std::getline(frames, line); ++lines)
-      EXPECT_NE(line.find("1BADCAFE#"), std::string::npos) << "a frame was sent: " << line;
+      EXPECT_TRUE(testing::is_marker_line(line)) << "a frame was sent: " << line;
     EXPECT_GT(lines, 0U);
   }
 }

@@ -95,7 +95,30 @@ vm_prepare() {
     (cd "$root" && find . | cpio -o -H newc --quiet | gzip -1) > "$vm_initrd.part" && mv "$vm_initrd.part" "$vm_initrd"
     rm -rf "$root"
   fi
+  if [ "$arch" != "$(dpkg --print-architecture)" ]; then
+    vm_fetch_can_utils "$arch" || { flock -u "$lock"; return 1; }
+  fi
   flock -u "$lock"
+}
+
+# Another architecture's can-utils (candump, cangen, ...), unpacked once into the cache: the
+# host's cannot run in that VM, and the two architectures' packages do not co-install. Leaves
+# vm_can_utils at its bin folder, which run-in-vcan puts first on the command's PATH.
+vm_fetch_can_utils() {
+  local arch=$1 dest="$vm_cache/$1/can-utils" work
+  if [ ! -x "$dest/usr/bin/candump" ]; then
+    echo "run-in-vcan: first use: fetching can-utils:$arch into $vm_cache" >&2
+    work=$(mktemp -d)
+    # A failed download shows as dpkg having no package to unpack.
+    (cd "$work" && apt-get download -q "can-utils:$arch" 2>&1 | { grep -v 'unsandboxed' || true; })
+    if ! dpkg -x "$work"/can-utils_*.deb "$work/unpacked"; then
+      rm -rf "$work"
+      return 1
+    fi
+    rm -rf "$dest" && mv "$work/unpacked" "$dest"
+    rm -rf "$work"
+  fi
+  vm_can_utils="$dest/usr/bin"
 }
 
 # vm_run ARCH TIMEOUT DIR... -- COMMAND...: boots, runs COMMAND in DIR[0] with this environment,
