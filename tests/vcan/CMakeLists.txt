@@ -25,14 +25,16 @@ target_compile_definitions(vcan_runtime_tests PRIVATE
   BIRP_RUNTIME_PATH="$<TARGET_FILE:birp-runtime>"
   BIRP_CLI_PATH="$<TARGET_FILE:birp_cli>")
 add_dependencies(vcan_runtime_tests birp-runtime birp_cli)
-# The control period of the end-to-end test: CURI's 4 ms, but 10 ms in the arm64 VM, whose one
-# emulated Cortex-A53 runs the runtime, the simulated arm's 7 drives and candump together, about
-# 2.5 times slower than the amd64 VM: at 4 ms the SCHED_FIFO runtime starved the simulated arm
-# (most SYNCs dropped from its socket).
+# The end-to-end test's control period and scheduling: CURI's 4 ms with SCHED_FIFO, but in the
+# arm64 VM, whose one emulated Cortex-A53 runs the runtime, the simulated arm's 7 drives and
+# candump together, 10 ms without real-time scheduling: at 4 ms the SCHED_FIFO runtime starved
+# the simulated arm (half its SYNCs dropped from its socket even at 10 ms).
 if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
-  target_compile_definitions(vcan_runtime_tests PRIVATE BIRP_VCAN_RUNTIME_CYCLE_US="10000")
+  target_compile_definitions(vcan_runtime_tests PRIVATE BIRP_VCAN_RUNTIME_CYCLE_US="10000"
+                                                        BIRP_VCAN_RUNTIME_REALTIME=0)
 else()
-  target_compile_definitions(vcan_runtime_tests PRIVATE BIRP_VCAN_RUNTIME_CYCLE_US="4000")
+  target_compile_definitions(vcan_runtime_tests PRIVATE BIRP_VCAN_RUNTIME_CYCLE_US="4000"
+                                                        BIRP_VCAN_RUNTIME_REALTIME=1)
 endif()
 
 function(birp_vcan_test name)
@@ -50,10 +52,10 @@ birp_vcan_test(runtime $<TARGET_FILE:vcan_runtime_tests>)
 # vm-arm64, not vcan: the cross test presets leave out vcan, the tests of the host's architecture.
 if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
   add_test(NAME vm-arm64.runtime
-           COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 2400 --share ${BIRP_VCAN_OUTPUT} --
+           COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 900 --share ${BIRP_VCAN_OUTPUT} --
                    $<TARGET_FILE:vcan_runtime_tests>
            WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
-  set_tests_properties(vm-arm64.runtime PROPERTIES LABELS vm-arm64 TIMEOUT 2500)
+  set_tests_properties(vm-arm64.runtime PROPERTIES LABELS vm-arm64 TIMEOUT 900)
 endif()
 birp_vcan_test(python_master /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_master.py
                --sim $<TARGET_FILE:birp-sim-arm>)

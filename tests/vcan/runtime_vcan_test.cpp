@@ -206,6 +206,7 @@ class RuntimeOnVcan : public ::testing::Test {
                                   "1000",
                                   "--feedback-miss-limit",
                                   "250"};
+    if (!BIRP_VCAN_RUNTIME_REALTIME) argv.emplace_back("--no-realtime");
     argv.insert(argv.end(), extra.begin(), extra.end());
     ASSERT_TRUE(runtime_.start(argv, out_));
     bool controlling = false;
