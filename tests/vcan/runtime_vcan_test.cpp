@@ -275,6 +275,12 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   // The bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
   const testing::RuntimeBusCheck bus = stop_and_check_bus();
 
+  // As root in the VM, the real-time settings must have been granted.
+  if (BIRP_VCAN_RUNTIME_REALTIME) {
+    EXPECT_NE(whole_file(out_).find("realtime: memory locked, scheduler SCHED_FIFO"),
+              std::string::npos);
+  }
+
   // The runtime's log: brought up, tracked to the end of the phase, shut down.
   const RuntimeLog entries(log_);
   ASSERT_GT(entries.rows.size(), 100U);
