@@ -25,17 +25,20 @@ target_compile_definitions(vcan_runtime_tests PRIVATE
   BIRP_RUNTIME_PATH="$<TARGET_FILE:birp-runtime>"
   BIRP_CLI_PATH="$<TARGET_FILE:birp_cli>")
 add_dependencies(vcan_runtime_tests birp-runtime birp_cli)
-# The end-to-end test's control period and scheduling: CURI's 4 ms with SCHED_FIFO, but in the
-# arm64 VM, whose one emulated Cortex-A53 runs the runtime, the simulated arm's 7 drives and
-# candump together, 10 ms without real-time scheduling: at 4 ms the SCHED_FIFO runtime starved
-# the simulated arm (half its SYNCs dropped from its socket even at 10 ms).
-if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
-  target_compile_definitions(vcan_runtime_tests PRIVATE BIRP_VCAN_RUNTIME_CYCLE_US="10000"
-                                                        BIRP_VCAN_RUNTIME_REALTIME=0)
+# The end-to-end test's control period, scheduling and length: CURI's 4 ms with SCHED_FIFO for
+# 12 s, except where the VM's one CPU cannot carry that. The arm64 VM (an emulated Cortex-A53
+# running the runtime, the simulated arm's 7 drives and candump): at 4 ms the SCHED_FIFO runtime
+# starved the simulated arm, whose socket dropped half the SYNCs; 10 ms without SCHED_FIFO.
+# Sanitizer builds in the amd64 VM: the controller's median compute time 4-15 ms; 20 ms and 30 s.
+if(BIRP_SANITIZE)
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="20000" REALTIME=0 DURATION_S="30")
+elseif(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="10000" REALTIME=0 DURATION_S="12")
 else()
-  target_compile_definitions(vcan_runtime_tests PRIVATE BIRP_VCAN_RUNTIME_CYCLE_US="4000"
-                                                        BIRP_VCAN_RUNTIME_REALTIME=1)
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="4000" REALTIME=1 DURATION_S="12")
 endif()
+list(TRANSFORM BIRP_VCAN_RUNTIME_SETTINGS PREPEND BIRP_VCAN_RUNTIME_)
+target_compile_definitions(vcan_runtime_tests PRIVATE ${BIRP_VCAN_RUNTIME_SETTINGS})
 
 function(birp_vcan_test name)
   add_test(NAME vcan.${name} COMMAND ${BIRP_VCAN_RUN} --share ${BIRP_VCAN_OUTPUT} -- ${ARGN}

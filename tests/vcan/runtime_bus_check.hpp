@@ -7,7 +7,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
-#include <regex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,6 +30,45 @@ struct RuntimeBusCheck {
 // CURI's documented map (drivers/README.md): 2^19 increments per motor turn, 100:1 gear.
 inline constexpr double kRecordedCountsPerRadian = 524288.0 * 100.0 / (2.0 * std::numbers::pi);
 
+// One line of candump -L: "(seconds) interface ID#DATA" (classic) or "ID##F DATA" (FD), in
+// upper-case hex. A parser of its own rather than std::regex, which GCC 12's sanitizer build
+// cannot compile warning-free.
+struct CandumpFrame {
+  std::string ident;
+  bool fd = false;
+  std::vector<int> data;
+};
+
+inline std::optional<CandumpFrame> parse_candump_line(const std::string& line) {
+  const auto hex_digit = [](char c) {
+    return (c >= '0' && c <= '9') ? c - '0' : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
+  };
+  const std::size_t close = line.find(") ");
+  const std::size_t space = close == std::string::npos ? close : line.find(' ', close + 2);
+  if (line.empty() || line[0] != '(' || space == std::string::npos) return std::nullopt;
+  const std::string token = line.substr(space + 1);
+  const std::size_t hash = token.find('#');
+  if (hash == std::string::npos || hash == 0) return std::nullopt;
+  CandumpFrame frame;
+  frame.ident = token.substr(0, hash);
+  for (const char c : frame.ident) {
+    if (hex_digit(c) < 0) return std::nullopt;
+  }
+  std::string hex = token.substr(hash + 1);
+  if (!hex.empty() && hex[0] == '#') {
+    frame.fd = true;
+    hex = hex.size() >= 2 ? hex.substr(2) : std::string();  // past the flags digit
+  }
+  if (hex.size() % 2 != 0) return std::nullopt;
+  for (std::size_t i = 0; i < hex.size(); i += 2) {
+    const int high = hex_digit(hex[i]);
+    const int low = hex_digit(hex[i + 1]);
+    if (high < 0 || low < 0) return std::nullopt;
+    frame.data.push_back(high * 16 + low);
+  }
+  return frame;
+}
+
 // logged_targets: the log's controlled cycles (operation enabled), their targets in rad.
 // fault_node 0: an orderly run (bring-up, then disable in the reverse order); otherwise that
 // drive sent the one EMCY and every other drive was quick-stopped.
@@ -38,7 +77,6 @@ inline RuntimeBusCheck check_runtime_recording(
     int fault_node = 0) {
   constexpr int kNodes = 7;
   RuntimeBusCheck check;
-  const std::regex line_format(R"(^\((\d+\.\d+)\) (\S+) ([0-9A-F]+)#(#?)([0-9A-F]*)$)");
   std::vector<std::pair<int, int>> nmt;                // (command, node)
   std::map<int, std::vector<int>> controlwords;        // node -> in order
   std::map<int, std::pair<int, std::int32_t>> latest;  // node -> (controlword, target)
@@ -47,18 +85,14 @@ inline RuntimeBusCheck check_runtime_recording(
   std::set<int> emcy;
   std::ifstream file(candump_path);
   for (std::string line; std::getline(file, line);) {
-    std::smatch m;
-    if (!std::regex_match(line, m, line_format)) {
+    const std::optional<CandumpFrame> frame = parse_candump_line(line);
+    if (!frame) {
       check.problems.push_back("not a candump -L line: " + line);
       continue;
     }
-    const std::string ident = m[3];
-    if (ident.size() != 3 || m[4].length() != 0) continue;  // the marker (extended), FD frames
-    const int id = static_cast<int>(std::strtol(ident.c_str(), nullptr, 16));
-    const std::string hex = m[5];
-    std::vector<int> b;
-    for (std::size_t i = 0; i + 1 < hex.size(); i += 2)
-      b.push_back(static_cast<int>(std::strtol(hex.substr(i, 2).c_str(), nullptr, 16)));
+    if (frame->ident.size() != 3 || frame->fd) continue;  // the markers (extended), FD frames
+    const int id = static_cast<int>(std::strtol(frame->ident.c_str(), nullptr, 16));
+    const std::vector<int>& b = frame->data;
     const auto u16 = [&](std::size_t at) { return b[at] | (b[at + 1] << 8); };
     if (id == 0x000 && b.size() == 2) {
       nmt.emplace_back(b[0], b[1]);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <drivers/leader_pose.hpp>
 #include <drivers/monotonic_clock.hpp>
 #include <fstream>
 #include <map>
@@ -162,7 +163,8 @@ class RuntimeOnVcan : public ::testing::Test {
     ASSERT_EQ(end.size(), 8U);
     std::ofstream padded(leader_, std::ios::app);
     padded.precision(17);
-    for (int k = 1; k <= 100; ++k) {  // 10 s
+    const int padding = static_cast<int>(10 * std::stod(BIRP_VCAN_RUNTIME_DURATION_S));
+    for (int k = 1; k <= padding; ++k) {  // as long as the runtime's control
       padded << end[0] + 0.1 * k;
       for (std::size_t i = 1; i < end.size(); ++i)
         padded << "," << end[i];
@@ -218,6 +220,16 @@ class RuntimeOnVcan : public ::testing::Test {
     ASSERT_TRUE(streamer_.start(
         {BIRP_LEADER_PATH, "--interface", interface_, "--file", leader_, "--rate", "100"},
         path("leader.log")));
+    // Its first pose on the bus: it streams, and its signal handlers are in place (a SIGTERM
+    // during a slow start would kill it instead of ending it).
+    drivers::CanFrame frame;
+    const std::int64_t deadline = drivers::monotonic_now_ns() + 30'000'000'000;
+    bool streaming = false;
+    while (!streaming && drivers::monotonic_now_ns() < deadline) {
+      streaming = is_ok(bus_.receive(frame, 10'000)) && !frame.extended &&
+                  frame.id == drivers::kLeaderPoseDefaultBaseId;
+    }
+    ASSERT_TRUE(streaming) << "no leader pose on the bus";
   }
 
   // After the runtime ended: the peers stopped, the recording complete and checked against
@@ -267,10 +279,10 @@ class RuntimeOnVcan : public ::testing::Test {
 TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   prepare_pouring();
   start_bus();
-  // 12 s: the phase advances one period per cycle, and an emulated machine's overruns (500 in
-  // 8 s in the arm64 VM) leave fewer cycles than the wall clock says; 3 s of motion then need
-  // 6-8 s of cycles to settle (Finished).
-  start_runtime_and_leader({"--duration", "12"});
+  // 12 s (longer in sanitizer builds): the phase advances one period per cycle, and an emulated
+  // machine's overruns (500 in 8 s in the arm64 VM) leave fewer cycles than the wall clock
+  // says; 3 s of motion then need 6-8 s of cycles to settle (Finished).
+  start_runtime_and_leader({"--duration", BIRP_VCAN_RUNTIME_DURATION_S});
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 0) << whole_file(out_);
   // The bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
   const testing::RuntimeBusCheck bus = stop_and_check_bus();
