@@ -21,7 +21,9 @@ if(BIRP_HOSTED)
   if(TARGET birp_offline)
     add_subdirectory(integration)
   endif()
-  if(NOT CMAKE_CROSSCOMPILING)  # the vcan VM runs the host's binaries (docs/cross-compiling.md)
+  # The amd64 VM runs the native build's programs, the arm64 VM the aarch64 build's
+  # (docs/cross-compiling.md); the 32-bit ARM build has no VM.
+  if(NOT CMAKE_CROSSCOMPILING OR BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
     add_subdirectory(vcan)
   endif()
   add_subdirectory(fuzz)

@@ -19,6 +19,26 @@ endfunction()
 birp_vcan_program(vcan_socket_can_tests socket_can_vcan_test.cpp bus_load_vcan_test.cpp)
 birp_vcan_program(vcan_arm_tests arm_vcan_test.cpp)
 birp_vcan_program(vcan_leader_tests leader_vcan_test.cpp)
+birp_vcan_program(vcan_runtime_tests runtime_vcan_test.cpp)
+target_link_libraries(vcan_runtime_tests PRIVATE birp::runtime)
+target_compile_definitions(vcan_runtime_tests PRIVATE
+  BIRP_RUNTIME_PATH="$<TARGET_FILE:birp-runtime>"
+  BIRP_CLI_PATH="$<TARGET_FILE:birp_cli>")
+add_dependencies(vcan_runtime_tests birp-runtime birp_cli)
+# The end-to-end test's control period, scheduling and length: CURI's 4 ms with SCHED_FIFO for
+# 12 s, except where the VM's one CPU cannot carry that. The arm64 VM (an emulated Cortex-A53
+# running the runtime, the simulated arm's 7 drives and candump): at 4 ms the SCHED_FIFO runtime
+# starved the simulated arm, whose socket dropped half the SYNCs; 10 ms without SCHED_FIFO.
+# Sanitizer builds in the amd64 VM: the controller's median compute time 4-15 ms; 20 ms and 30 s.
+if(BIRP_SANITIZE)
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="20000" REALTIME=0 DURATION_S="30")
+elseif(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="10000" REALTIME=0 DURATION_S="12")
+else()
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="4000" REALTIME=1 DURATION_S="12")
+endif()
+list(TRANSFORM BIRP_VCAN_RUNTIME_SETTINGS PREPEND BIRP_VCAN_RUNTIME_)
+target_compile_definitions(vcan_runtime_tests PRIVATE ${BIRP_VCAN_RUNTIME_SETTINGS})
 
 function(birp_vcan_test name)
   add_test(NAME vcan.${name} COMMAND ${BIRP_VCAN_RUN} --share ${BIRP_VCAN_OUTPUT} -- ${ARGN}
@@ -29,5 +49,16 @@ endfunction()
 birp_vcan_test(socket_can $<TARGET_FILE:vcan_socket_can_tests>)
 birp_vcan_test(arm $<TARGET_FILE:vcan_arm_tests>)
 birp_vcan_test(leader $<TARGET_FILE:vcan_leader_tests>)
+birp_vcan_test(runtime $<TARGET_FILE:vcan_runtime_tests>)
+# The aarch64 build runs the end-to-end runtime test in the arm64 VM (Debian's arm64 kernel on an
+# emulated Cortex-A53) with the cross-built programs and the VM's own can-utils. Labelled
+# vm-arm64, not vcan: the cross test presets leave out vcan, the tests of the host's architecture.
+if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
+  add_test(NAME vm-arm64.runtime
+           COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 900 --share ${BIRP_VCAN_OUTPUT} --
+                   $<TARGET_FILE:vcan_runtime_tests>
+           WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
+  set_tests_properties(vm-arm64.runtime PROPERTIES LABELS vm-arm64 TIMEOUT 900)
+endif()
 birp_vcan_test(python_master /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_master.py
                --sim $<TARGET_FILE:birp-sim-arm>)
