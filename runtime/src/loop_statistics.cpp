@@ -1,10 +1,13 @@
+#include <drivers/system_integer.hpp>
 #include <runtime/loop_statistics.hpp>
 
 namespace birp::runtime {
 
 void LoopStatistics::add_compute(std::uint64_t ns) {
-  const std::uint64_t bin = ns / 1000;
-  ++bins_[bin < kBins ? bin : kBins - 1];
+  const std::uint64_t us = ns / 1000;
+  // Compared in 64 bits, then an index below kBins (size_t may be 32 bits).
+  const std::size_t bin = us < kBins ? drivers::to_system_integer<std::size_t>(us) : kBins - 1;
+  ++bins_[bin];
   ++samples_;
   if (ns > max_ns_) max_ns_ = ns;
 }
