@@ -95,14 +95,22 @@ class ArmOnVcan : public ::testing::Test {
     return k;
   }
 
-  // The master's view, for failure messages.
+  // The master's view, for failure messages. Appended piece by piece: GCC 12 -O2 misreads
+  // `" " + std::to_string(...)` as an overlapping copy (-Wrestrict) in the aarch64 build.
   std::string describe() const {
-    std::string text = std::string(to_string(master_.phase())) + ", fault " +
-                       to_string(master_.fault().kind) + " at joint " +
-                       std::to_string(master_.fault().joint) + ", feedback misses";
-    for (std::size_t j = 0; j < 7; ++j)
-      text += " " + std::to_string(master_.joint(j).feedback_misses);
-    return text + ", rx overflow " + std::to_string(bus_.counters().rx_overflow);
+    std::string text = to_string(master_.phase());
+    text += ", fault ";
+    text += to_string(master_.fault().kind);
+    text += " at joint ";
+    text += std::to_string(master_.fault().joint);
+    text += ", feedback misses";
+    for (std::size_t j = 0; j < 7; ++j) {
+      text += ' ';
+      text += std::to_string(master_.joint(j).feedback_misses);
+    }
+    text += ", rx overflow ";
+    text += std::to_string(bus_.counters().rx_overflow);
+    return text;
   }
 
   static std::string test_name() {
