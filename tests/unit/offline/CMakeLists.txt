@@ -11,12 +11,15 @@ gtest_discover_tests(offline_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 120)
 
-# The command line as a user runs it: exit statuses, messages, files written or not.
+# The command line as a user runs it: exit statuses, messages, files written or not. In a cross
+# build the tests run under the emulator and so must the birp they start (empty natively).
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " birp_cli_launcher)
 add_executable(offline_cli_tests cli_test.cpp)
 target_link_libraries(offline_cli_tests PRIVATE birp_offline GTest::gtest_main birp_warnings)
 target_compile_definitions(offline_cli_tests PRIVATE
   BIRP_SHARED_DIR="${BIRP_SHARED_DIR}"
   BIRP_CLI="$<TARGET_FILE:birp_cli>"
+  BIRP_CLI_LAUNCHER="${birp_cli_launcher}"
   BIRP_PYTHON="/usr/bin/python3")
 add_dependencies(offline_cli_tests birp_cli)
 gtest_discover_tests(offline_cli_tests

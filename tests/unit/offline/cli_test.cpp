@@ -29,10 +29,10 @@ struct CliRun {
   std::string err;
 };
 
-// Runs `birp ARGS` in `dir`.
+// Runs `birp ARGS` in `dir` (through the emulator in a cross build: BIRP_CLI_LAUNCHER).
 CliRun birp(const TempDir& dir, const std::string& args) {
-  const std::string command = "cd '" + dir.path().string() + "' && '" + BIRP_CLI + "' " + args +
-                              " >stdout.txt 2>stderr.txt";
+  const std::string command = "cd '" + dir.path().string() + "' && " + BIRP_CLI_LAUNCHER + " '" +
+                              BIRP_CLI + "' " + args + " >stdout.txt 2>stderr.txt";
   const int raw = std::system(command.c_str());
   CliRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
