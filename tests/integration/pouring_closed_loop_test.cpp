@@ -30,13 +30,12 @@ class SimulatedFollowerArm {
 };
 
 struct ClosedLoopRun {
-  Vec3 hand = Vec3::Zero();         // the follower's hand at the end (forward kinematics)
-  Vec3 leader_end = Vec3::Zero();   // the leader's last pose
-  double period = 0.0;              // s, the control period
-  std::vector<Vec3> commanded;      // the follower's commanded position from t = 0, per cycle
-  std::size_t tracking_cycles = 0;  // cycles whose status was Tracking or Finished
-  std::size_t other_status_cycles = 0;
-  std::size_t limited_cycles = 0;  // IK unreachable or a joint limit clipped the targets
+  Vec3 hand = Vec3::Zero();             // the follower's hand at the end (forward kinematics)
+  Vec3 leader_end = Vec3::Zero();       // the leader's last pose
+  double period = 0.0;                  // s, the control period
+  std::vector<Vec3> commanded;          // the follower's commanded position from t = 0, per cycle
+  std::size_t not_tracking_cycles = 0;  // cycles whose status was neither Tracking nor Finished
+  std::size_t limited_cycles = 0;       // IK unreachable or a joint limit clipped the targets
 };
 
 // The leader's poses arrive at 250 Hz (the bus's rate, drivers/README.md), stamped when sent;
@@ -73,9 +72,10 @@ ClosedLoopRun run_closed_loop(const PouringTask& pouring, bool use_relative_fram
     }
     input.joints[index(Arm::Right)] = {true, arm.measured()};
     const runtime::CycleOutput<double, 3, 7> out = controller->cycle(input);
-    (out.status == runtime::CycleStatus::Tracking || out.status == runtime::CycleStatus::Finished
-         ? run.tracking_cycles
-         : run.other_status_cycles)++;
+    if (out.status != runtime::CycleStatus::Tracking &&
+        out.status != runtime::CycleStatus::Finished) {
+      ++run.not_tracking_cycles;
+    }
     if (out.events.ik_unreachable || out.events.joint_limited) ++run.limited_cycles;
     const runtime::ArmCommand<double, 3, 7>& command = out.arm[index(Arm::Right)];
     arm.command(command.joint_targets);
@@ -107,8 +107,8 @@ TEST(PouringClosedLoop, TheFollowerMeetsTheMovedLeaderOnlyWithTheRelativeFrame) 
       "cycles with clipped joint targets: %zu, %zu\n",
       error_with, error_without, pouring.cup_moved_by.norm(), with.limited_cycles,
       without.limited_cycles);
-  EXPECT_EQ(with.other_status_cycles, 0U);
-  EXPECT_EQ(without.other_status_cycles, 0U);
+  EXPECT_EQ(with.not_tracking_cycles, 0U);
+  EXPECT_EQ(without.not_tracking_cycles, 0U);
   // With the relative frame: within 2 cm, a pouring spout's margin over a cup's 7-8 cm opening.
   EXPECT_LT(error_with, 0.02);
   // Without it the follower serves where the demonstrations' cups were on average, off by about

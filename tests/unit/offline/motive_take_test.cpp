@@ -67,14 +67,18 @@ struct BrokenCopy {
   }
 };
 
+// The take's hands as the importer is told them.
+MotiveImportOptions hands() {
+  MotiveImportOptions options;
+  options.left = "Left";
+  options.right = "Right";
+  return options;
+}
+
 std::string import_error(const std::filesystem::path& path,
                          std::vector<std::string> bodies = {"Left", "Right", "Box"}) {
   try {
-    const MotiveTake take = read_motive_take(path, bodies);
-    MotiveImportOptions options;
-    options.left = "Left";
-    options.right = "Right";
-    (void)import_motive(take, options);
+    (void)import_motive(read_motive_take(path, bodies), hands());
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -95,9 +99,7 @@ TEST(MotiveTake, TheRealTakeImportsCleanly) {
   for (const auto& [name, samples] : take.samples)
     EXPECT_FALSE(samples.hasNaN()) << name;
 
-  MotiveImportOptions options;
-  options.left = "Left";
-  options.right = "Right";
+  MotiveImportOptions options = hands();
   options.objects = {{"Box", "box"}};
   const DemonstrationSet set = import_motive(take, options);
   ASSERT_EQ(set.demos.size(), 1U);
@@ -187,9 +189,7 @@ TEST(MotiveTake, FindsTheHeaderWithAParentRow) {
 }
 
 TEST(MotiveTake, InterpolatesShortOcclusionsAndRefusesLongOnes) {
-  MotiveImportOptions options;
-  options.left = "Left";
-  options.right = "Right";
+  MotiveImportOptions options = hands();
   const DemonstrationSet original =
       import_motive(read_motive_take(kTake, {"Left", "Right"}), options);
   std::vector<std::string> lines = take_lines();
@@ -218,9 +218,7 @@ TEST(MotiveTake, InterpolatesShortOcclusionsAndRefusesLongOnes) {
 }
 
 TEST(MotiveTake, MakesQuaternionSignsContinuous) {
-  MotiveImportOptions options;
-  options.left = "Left";
-  options.right = "Right";
+  MotiveImportOptions options = hands();
   const DemonstrationSet original =
       import_motive(read_motive_take(kTake, {"Left", "Right"}), options);
   std::vector<std::string> lines = take_lines();
