@@ -43,7 +43,8 @@ class ArmOnVcan : public ::testing::Test {
     std::vector<std::string> argv{BIRP_SIM_ARM_PATH, "--interface", interface_, "--limits",
                                   limits_};
     argv.insert(argv.end(), extra.begin(), extra.end());
-    ASSERT_TRUE(sim_.start(argv, output_path(test_name() + ".sim.log")));
+    ASSERT_TRUE(sim_.start(argv, output_path(test_name() + ".sim.log"), Scheduling::Device))
+        << "cannot start birp-sim-arm";
     sim_started_ = true;
     ASSERT_TRUE(wait_for_boot_ups(bus_, 1, 7, 20'000'000'000)) << "no boot-up from birp-sim-arm";
   }

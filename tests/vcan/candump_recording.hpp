@@ -46,7 +46,8 @@ inline void send_marker_until_recorded(drivers::SocketCanBus& bus, std::uint32_t
 // drop what it is there to witness.
 inline void start_recording(ChildProcess& candump, drivers::SocketCanBus& bus,
                             const std::string& interface, const std::string& log) {
-  ASSERT_TRUE(candump.start({"candump", "-L", "-r", "8388608", interface}, log));
+  ASSERT_TRUE(candump.start({"candump", "-L", "-r", "8388608", interface}, log, Scheduling::Device))
+      << "cannot start candump";
   send_marker_until_recorded(bus, kRecordingStartMarker, log);
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <string>
@@ -14,6 +15,13 @@ extern char** environ;
 
 namespace birp::testing {
 
+// How a child is scheduled. Device: the programs that stand in for separate hardware (the
+// simulated arm, the leader's stream, the candump witness) run SCHED_FIFO above the runtime's
+// default priority (80), so that in a one-CPU VM the program under test cannot starve them; a
+// stall then shows as its own overrun, not as a drive's lost heartbeat. Needs root, as the VM is.
+enum class Scheduling { Normal, Device };
+inline constexpr int kDevicePriority = 90;
+
 // A program the vcan tests run beside themselves (the simulated arm, candump, cangen, ...).
 class ChildProcess {
  public:
@@ -23,7 +31,8 @@ class ChildProcess {
   ~ChildProcess() { (void)stop(); }
 
   // Starts argv (argv[0] searched in PATH), stdout and stderr into output_path when given.
-  bool start(const std::vector<std::string>& argv, const std::string& output_path = {}) {
+  bool start(const std::vector<std::string>& argv, const std::string& output_path = {},
+             Scheduling scheduling = Scheduling::Normal) {
     std::vector<char*> args;
     for (const std::string& a : argv)
       args.push_back(const_cast<char*>(a.c_str()));
@@ -35,7 +44,17 @@ class ChildProcess {
                                        O_WRONLY | O_CREAT | O_TRUNC, 0644);
       posix_spawn_file_actions_adddup2(&actions, 1, 2);
     }
-    const int error = posix_spawnp(&pid_, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    if (scheduling == Scheduling::Device) {
+      sched_param param{};
+      param.sched_priority = kDevicePriority;
+      posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSCHEDULER);
+      posix_spawnattr_setschedpolicy(&attributes, SCHED_FIFO);
+      posix_spawnattr_setschedparam(&attributes, &param);
+    }
+    const int error = posix_spawnp(&pid_, args[0], &actions, &attributes, args.data(), environ);
+    posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     if (error != 0) pid_ = -1;
     return pid_ > 0;

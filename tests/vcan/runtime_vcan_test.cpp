@@ -178,13 +178,14 @@ class RuntimeOnVcan : public ::testing::Test {
     std::vector<std::string> argv{BIRP_SIM_ARM_PATH, "--interface", interface_, "--limits",
                                   path("limits.csv")};
     argv.insert(argv.end(), sim_options.begin(), sim_options.end());
-    ASSERT_TRUE(sim_.start(argv, path("sim.log")));
+    ASSERT_TRUE(sim_.start(argv, path("sim.log"), testing::Scheduling::Device))
+        << "cannot start birp-sim-arm";
     ASSERT_TRUE(testing::wait_for_boot_ups(bus_, 1, 7, 20'000'000'000));
   }
 
   // birp-runtime until it says it controls; then the leader's stream. The watchdogs leave room
-  // for an emulated machine's stalls (the arm64 VM on a loaded host stalled the simulated arm
-  // past 200 ms): their reactions are the drivers' tests' subject; here a fault is an EMCY.
+  // for an emulated machine's stalls (a loaded host stops the whole VM for hundreds of ms):
+  // their reactions are the drivers' tests' subject; here a fault is an EMCY.
   void start_runtime_and_leader(const std::vector<std::string>& extra) {
     std::vector<std::string> argv{BIRP_RUNTIME_PATH,
                                   model_,
@@ -219,7 +220,8 @@ class RuntimeOnVcan : public ::testing::Test {
     ASSERT_TRUE(controlling) << whole_file(out_);
     ASSERT_TRUE(streamer_.start(
         {BIRP_LEADER_PATH, "--interface", interface_, "--file", leader_, "--rate", "100"},
-        path("leader.log")));
+        path("leader.log"), testing::Scheduling::Device))
+        << "cannot start birp-leader";
     // Its first pose on the bus: it streams, and its signal handlers are in place (a SIGTERM
     // during a slow start would kill it instead of ending it).
     drivers::CanFrame frame;
