@@ -49,8 +49,10 @@ TEST(BusLoad, AgreesWithCanbusloadOnSevenJointCycles) {
   ChildProcess unstuffed;
   const std::string worst_log = testing::output_path("canbusload_worst.log");
   const std::string unstuffed_log = testing::output_path("canbusload_unstuffed.log");
-  ASSERT_TRUE(worst.start({"canbusload", interface + "@1000000"}, worst_log));
-  ASSERT_TRUE(unstuffed.start({"canbusload", "-i", interface + "@1000000"}, unstuffed_log));
+  ASSERT_TRUE(
+      worst.start({"canbusload", interface + "@1000000"}, worst_log, testing::Scheduling::Device));
+  ASSERT_TRUE(unstuffed.start({"canbusload", "-i", interface + "@1000000"}, unstuffed_log,
+                              testing::Scheduling::Device));
   sleep_until_ns(monotonic_now_ns() + 1'500'000'000);  // both listening, a line printed
   // 100 cycles of a 7-joint arm: 7 RPDOs and 7 TPDOs of 6 bytes, one SYNC.
   SocketCanBus bus = testing::open_vcan();

@@ -16,9 +16,10 @@ extern char** environ;
 namespace birp::testing {
 
 // How a child is scheduled. Device: the programs that stand in for separate hardware (the
-// simulated arm, the leader's stream, the candump witness) run SCHED_FIFO above the runtime's
-// default priority (80), so that in a one-CPU VM the program under test cannot starve them; a
-// stall then shows as its own overrun, not as a drive's lost heartbeat. Needs root, as the VM is.
+// simulated arm, the leader's stream) and the witnesses (candump, canbusload) run SCHED_FIFO
+// above the runtime's default priority (80), so that the program under test cannot starve them
+// on a busy emulated CPU: a stall then shows as its own overrun, not as a drive's lost
+// heartbeat (seen on CI). Needs root, as the VM is.
 enum class Scheduling { Normal, Device };
 inline constexpr int kDevicePriority = 90;
 

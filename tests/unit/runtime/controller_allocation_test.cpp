@@ -8,8 +8,8 @@ namespace {
 
 using birp::testing::AllocationScope;
 
-// 100 000 cycles (100 s at 1 kHz) with a moving leader, jumps, NaN samples and stale periods,
-// so that every branch of the cycle runs: not one heap allocation.
+// 30 000 cycles (30 s at 1 kHz) with a moving leader, jumps, NaN samples and a stale stretch:
+// not one heap allocation, and the counts show that those branches ran.
 void run_without_allocating(ControlMode mode) {
   testing::CuriControllerFixture f;
   f.config.mode = mode;
@@ -20,22 +20,28 @@ void run_without_allocating(ControlMode mode) {
   const Vec<double, 3> nan(std::numeric_limits<double>::quiet_NaN(), 0, 0);
   std::size_t refreshed = 0;
   std::size_t held = 0;
+  std::size_t jumps_rejected = 0;
+  std::size_t non_finite_rejected = 0;
   const AllocationScope scope;
-  for (int i = 0; i < 100000; ++i) {
+  for (int i = 1; i <= 30000; ++i) {
     const double t = 0.001 * i;
     Vec<double, 3> leader = base + Vec<double, 3>(0.05 * std::sin(t), 0.05 * std::cos(t), 0.0);
     const Vec<double, 3>* sample = &leader;
     if (i % 7919 == 0) leader.x() += 0.5;     // jumps
     if (i % 10007 == 0) sample = &nan;        // garbage
-    if (i % 20000 > 19800) sample = nullptr;  // stale stretches
+    if (i % 20000 > 19800) sample = nullptr;  // a stale stretch
     const auto out = f.step(sample);
     refreshed += out.events.quadratic_refreshed ? 1 : 0;
     held += out.status == CycleStatus::HoldingStaleLeader ? 1 : 0;
+    jumps_rejected += out.events.leader_jump_rejected ? 1 : 0;
+    non_finite_rejected += out.events.leader_non_finite_rejected ? 1 : 0;
   }
   EXPECT_EQ(scope.allocations(), 0U);
   EXPECT_GT(refreshed, 10U);
-  if (mode == ControlMode::LeaderFollower) {
+  if (mode == ControlMode::LeaderFollower) {  // synergistic motions do not read the leader
     EXPECT_GT(held, 100U);
+    EXPECT_GT(jumps_rejected, 0U);
+    EXPECT_GT(non_finite_rejected, 0U);
   }
 }
 
