@@ -266,11 +266,13 @@ int run(const RuntimeOptions& o) {
     const bool timed_out = control_start == 0 && now - begin > kBringUpTimeoutNs;
     const bool elapsed = control_start != 0 && o.duration_s > 0.0 &&
                          1e-9 * static_cast<double>(now - control_start) >= o.duration_s;
-    if (!stopping && (drivers::tools::g_stop_requested != 0 || elapsed || timed_out)) {
+    const bool finished = o.until_finished && loop->statistics().count(CycleStatus::Finished) > 0;
+    if (!stopping && (drivers::tools::g_stop_requested != 0 || elapsed || finished || timed_out)) {
       if (timed_out) {
         std::fprintf(stderr, "error: the arm did not come up within 30 s\n");
         bring_up_timed_out = true;
       }
+      if (finished) std::printf("the motion is finished: shutting down\n");
       stopping = true;
       loop->request_shutdown();
     }

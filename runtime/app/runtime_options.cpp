@@ -15,8 +15,9 @@ const char* const kUsage =
 The robot loop (docs/runtime.md): brings the follower arm's CiA 402 drives up on its bus,
 follows the leader's pose stream from the leader bus with the model's leader-follower
 controller, one cycle per period (clock_nanosleep, absolute deadlines), and shuts down in order
-on SIGINT / SIGTERM or after --duration. Exit status 0; 1 on a fault or failure; 2 on bad input
-(usage, model blob, task, a bus configuration that does not fit).
+on SIGINT / SIGTERM, after --duration, or once the motion is finished (--until-finished). Exit
+status 0; 1 on a fault or failure; 2 on bad input (usage, model blob, task, a bus configuration
+that does not fit).
 
 Task frames (robot frame, m; those the follower's model uses are required):
   --start-left X,Y,Z   --start-right X,Y,Z   the hands' start frames
@@ -28,6 +29,7 @@ Options:
   --cycle-us US             control period, also the SYNC period (default 4000)
   --horizon N               receding-horizon steps (default 50, at most 100)
   --duration S              stop after S seconds of control (default: until a signal)
+  --until-finished          stop once the motion is finished (the arm settled on its end)
   --log FILE                CSV, one line per cycle, written after the loop
   --stale-ms MS             leader silence before decelerating and holding (default 50)
   --leader-rate HZ          the leader's pose rate, for the bus load when it shares the bus
@@ -116,6 +118,8 @@ bool parse_runtime_options(int argc, char** argv, RuntimeOptions& o) {
     const std::string_view arg = argv[i];
     if (arg == "--no-realtime") {
       o.realtime = false;
+    } else if (arg == "--until-finished") {
+      o.until_finished = true;
     } else if (!arg.starts_with("--")) {
       if (!o.model.empty()) {
         std::fprintf(stderr, "error: more than one model blob: %s\n", argv[i]);

@@ -23,6 +23,7 @@ struct RuntimeOptions {
   std::int64_t cycle_ns = 4'000'000;
   std::size_t horizon = 50;
   double duration_s = 0.0;  // 0: until SIGINT / SIGTERM
+  bool until_finished = false;
   std::string log;
   double stale_ms = 50.0;
   double leader_rate_hz = 100.0;  // for the bus-load check when the leader shares the bus

@@ -25,17 +25,16 @@ target_compile_definitions(vcan_runtime_tests PRIVATE
   BIRP_RUNTIME_PATH="$<TARGET_FILE:birp-runtime>"
   BIRP_CLI_PATH="$<TARGET_FILE:birp_cli>")
 add_dependencies(vcan_runtime_tests birp-runtime birp_cli)
-# The end-to-end test's control period, scheduling and length: CURI's 4 ms with SCHED_FIFO for
-# 12 s, except where the VM's one CPU cannot carry that. The arm64 VM (an emulated Cortex-A53
-# running the runtime, the simulated arm's 7 drives and candump): at 4 ms the SCHED_FIFO runtime
-# starved the simulated arm, whose socket dropped half the SYNCs; 10 ms without SCHED_FIFO.
-# Sanitizer builds in the amd64 VM: the controller's median compute time 4-15 ms; 20 ms and 30 s.
+# The end-to-end test's control period and scheduling: CURI's 4 ms with SCHED_FIFO, except where
+# the VM's one emulated CPU cannot carry that. The arm64 VM (an emulated Cortex-A53 running the
+# runtime, the simulated arm's 7 drives and candump): 10 ms without SCHED_FIFO. Sanitizer builds
+# in the amd64 VM: the controller's median compute time 4-15 ms; 20 ms.
 if(BIRP_SANITIZE)
-  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="20000" REALTIME=0 DURATION_S="30")
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="20000" REALTIME=0)
 elseif(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
-  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="10000" REALTIME=0 DURATION_S="12")
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="10000" REALTIME=0)
 else()
-  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="4000" REALTIME=1 DURATION_S="12")
+  set(BIRP_VCAN_RUNTIME_SETTINGS CYCLE_US="4000" REALTIME=1)
 endif()
 list(TRANSFORM BIRP_VCAN_RUNTIME_SETTINGS PREPEND BIRP_VCAN_RUNTIME_)
 target_compile_definitions(vcan_runtime_tests PRIVATE ${BIRP_VCAN_RUNTIME_SETTINGS})

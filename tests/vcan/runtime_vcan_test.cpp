@@ -26,6 +26,9 @@ namespace {
 using testing::ChildProcess;
 using testing::output_path;
 
+// The longest the end-to-end run may control before it counts as not finished, s.
+constexpr int kControlCapS = 60;
+
 std::string vector_text(const Vec<double, 3>& v) {
   std::ostringstream text;
   text.precision(17);
@@ -163,7 +166,7 @@ class RuntimeOnVcan : public ::testing::Test {
     ASSERT_EQ(end.size(), 8U);
     std::ofstream padded(leader_, std::ios::app);
     padded.precision(17);
-    const int padding = static_cast<int>(10 * std::stod(BIRP_VCAN_RUNTIME_DURATION_S));
+    const int padding = 10 * kControlCapS;
     for (int k = 1; k <= padding; ++k) {  // as long as the runtime's control
       padded << end[0] + 0.1 * k;
       for (std::size_t i = 1; i < end.size(); ++i)
@@ -281,11 +284,12 @@ class RuntimeOnVcan : public ::testing::Test {
 TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   prepare_pouring();
   start_bus();
-  // 12 s (longer in sanitizer builds): the phase advances one period per cycle, and an emulated
-  // machine's overruns (500 in 8 s in the arm64 VM) leave fewer cycles than the wall clock
-  // says; 3 s of motion then need 6-8 s of cycles to settle (Finished).
-  start_runtime_and_leader({"--duration", BIRP_VCAN_RUNTIME_DURATION_S});
-  EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 0) << whole_file(out_);
+  // Until the motion is finished: the phase advances one period per cycle (a late SYNC delays
+  // the drives' targets, it does not make them jump), so an emulated machine's overruns stretch
+  // the motion in wall-clock time (3 s of motion took 5-25 s of cycles there).
+  start_runtime_and_leader({"--until-finished", "--duration", std::to_string(kControlCapS)});
+  EXPECT_EQ(runtime_.wait(std::chrono::seconds(kControlCapS + 60)), 0) << whole_file(out_);
+  EXPECT_NE(whole_file(out_).find("the motion is finished: shutting down"), std::string::npos);
   // The bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
   const testing::RuntimeBusCheck bus = stop_and_check_bus();
 

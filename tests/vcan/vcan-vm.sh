@@ -157,10 +157,9 @@ vm_run() {
     i=$((i + 1))
   done
   local status=0
-  # Two CPUs, one emulator thread each: the program under test and the simulated hardware run
-  # side by side, as a controller and its drives do; on one CPU whichever ran starved the other.
-  timeout -k 10 "$timeout_s" "${vm_qemu[@]}" -accel tcg,thread=multi -smp 2 \
-    -nographic -no-reboot -nic none -m 1024 \
+  # One CPU: with two, vcan reordered a sender's frames when it moved between CPUs (each CPU
+  # delivers from its own backlog), and readers fell behind writers.
+  timeout -k 10 "$timeout_s" "${vm_qemu[@]}" -nographic -no-reboot -nic none -m 1024 -smp 1 \
     -kernel "$vm_dir/vmlinuz" -initrd "$vm_initrd" \
     -append "console=$vm_console quiet loglevel=3 panic=-1" \
     -virtfs local,path=/,mount_tag=hostroot,security_model=none,readonly=on,multidevs=remap \
