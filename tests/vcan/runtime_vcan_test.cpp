@@ -286,7 +286,8 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   start_bus();
   // Until the motion is finished: the phase advances one period per cycle (a late SYNC delays
   // the drives' targets, it does not make them jump), so an emulated machine's overruns stretch
-  // the motion in wall-clock time (3 s of motion took 5-25 s of cycles there).
+  // the motion in wall-clock time (its 5.5 s of cycles, settling included, took 10 s sanitized
+  // and 19 s in the arm64 VM on CI).
   start_runtime_and_leader({"--until-finished", "--duration", std::to_string(kControlCapS)});
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(kControlCapS + 60)), 0) << whole_file(out_);
   EXPECT_NE(whole_file(out_).find("the motion is finished: shutting down"), std::string::npos);
