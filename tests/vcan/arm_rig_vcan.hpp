@@ -11,6 +11,7 @@
 
 #include "../support/curi_simulated_arm.hpp"
 #include "child_process.hpp"
+#include "simulated_arm_process.hpp"
 #include "vcan_environment.hpp"
 
 namespace birp::testing {
@@ -40,13 +41,9 @@ class ArmOnVcan : public ::testing::Test {
 
   // Starts the simulated arm (extra options such as --fault) and waits for its boot-ups.
   void start_sim(const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> argv{BIRP_SIM_ARM_PATH, "--interface", interface_, "--limits",
-                                  limits_};
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    ASSERT_TRUE(sim_.start(argv, output_path(test_name() + ".sim.log"), Scheduling::Device))
-        << "cannot start birp-sim-arm";
     sim_started_ = true;
-    ASSERT_TRUE(wait_for_boot_ups(bus_, 1, 7, 20'000'000'000)) << "no boot-up from birp-sim-arm";
+    ASSERT_TRUE(start_simulated_arm(sim_, bus_, interface_, limits_, extra,
+                                    output_path(test_name() + ".sim.log")));
   }
 
   // One paced cycle. After an overrun the schedule restarts from now instead of catching up

@@ -18,6 +18,7 @@
 #include "candump_recording.hpp"
 #include "child_process.hpp"
 #include "runtime_bus_check.hpp"
+#include "simulated_arm_process.hpp"
 #include "vcan_environment.hpp"
 
 namespace birp::runtime {
@@ -178,12 +179,8 @@ class RuntimeOnVcan : public ::testing::Test {
   // candump recording, then the simulated arm (extra options such as --fault) booted.
   void start_bus(const std::vector<std::string>& sim_options = {}) {
     testing::start_recording(candump_, bus_, interface_, recording_);
-    std::vector<std::string> argv{BIRP_SIM_ARM_PATH, "--interface", interface_, "--limits",
-                                  path("limits.csv")};
-    argv.insert(argv.end(), sim_options.begin(), sim_options.end());
-    ASSERT_TRUE(sim_.start(argv, path("sim.log"), testing::Scheduling::Device))
-        << "cannot start birp-sim-arm";
-    ASSERT_TRUE(testing::wait_for_boot_ups(bus_, 1, 7, 20'000'000'000));
+    ASSERT_TRUE(testing::start_simulated_arm(sim_, bus_, interface_, path("limits.csv"),
+                                             sim_options, path("sim.log")));
   }
 
   // birp-runtime until it says it controls; then the leader's stream. The watchdogs leave room
