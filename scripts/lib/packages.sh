@@ -17,6 +17,10 @@ require_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
+# Every Debian package a script or test uses is in one of these lists, and nowhere else:
+# lint.dependencies (scripts/check-dependencies) fails when a test imports a Python module or
+# calls a program whose package no list names (a fresh machine has none of them).
+
 # What every build of the project needs on a Debian 12 host.
 BIRP_BUILD_PACKAGES=(cmake make g++ python3 libeigen3-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev)
 
@@ -24,3 +28,11 @@ BIRP_BUILD_PACKAGES=(cmake make g++ python3 libeigen3-dev libgtest-dev libbenchm
 # GoogleTest's sources (cross builds compile them), qemu-user and qemu-system-arm.
 BIRP_CROSS_PACKAGES=(googletest g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi
                      libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi qemu-user qemu-system-arm)
+
+# What the native test suites use beyond the build: the formatter (lint.format), numpy (the NPY
+# tests check our files against numpy's reader), git (lint.format lists the tracked files).
+BIRP_TEST_PACKAGES=(clang-format python3-numpy git)
+
+# The vcan tests and the demo's robot loop: can-utils and python3-can as independent peers on the
+# bus, QEMU with busybox and cpio for the VM that has SocketCAN (tests/vcan/README.md).
+BIRP_VCAN_PACKAGES=(can-utils python3-can qemu-system-x86 busybox-static cpio)
