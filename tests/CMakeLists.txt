@@ -33,10 +33,17 @@ if(BIRP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# House rules as tests: formatting and the architecture's arrows.
+# House rules as tests: formatting, the architecture's arrows, and every package a test or script
+# uses named in scripts/lib/packages.sh (the check must see what an empty list lacks).
 add_test(NAME lint.format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
 add_test(NAME lint.architecture COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-architecture)
-set_tests_properties(lint.format lint.architecture PROPERTIES LABELS lint)
+add_test(NAME lint.dependencies COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-dependencies)
+add_test(NAME lint.dependencies_self_test COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-dependencies)
+set_tests_properties(lint.dependencies_self_test PROPERTIES
+  ENVIRONMENT BIRP_PACKAGES_SH=/dev/null
+  PASS_REGULAR_EXPRESSION "python module 'numpy' comes from the Debian package 'python3-numpy'.*program 'candump' comes from the Debian package 'can-utils'|program 'candump' comes from the Debian package 'can-utils'.*python module 'numpy' comes from the Debian package 'python3-numpy'")
+set_tests_properties(lint.format lint.architecture lint.dependencies lint.dependencies_self_test
+  PROPERTIES LABELS lint)
 
 # The golden model blobs are what tests/golden/make_model_blob.py writes: regenerate and compare.
 add_test(NAME golden.model_blobs_regenerate

@@ -34,5 +34,9 @@ BIRP_CROSS_PACKAGES=(googletest g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gc
 BIRP_TEST_PACKAGES=(clang-format python3-numpy git)
 
 # The vcan tests and the demo's robot loop: can-utils and python3-can as independent peers on the
-# bus, QEMU with busybox and cpio for the VM that has SocketCAN (tests/vcan/README.md).
-BIRP_VCAN_PACKAGES=(can-utils python3-can qemu-system-x86 busybox-static cpio)
+# bus, QEMU with busybox and cpio for the VM that has SocketCAN (tests/vcan/README.md), iproute2
+# for a host whose kernel has vcan (run-in-vcan tries it before booting the VM).
+BIRP_VCAN_PACKAGES=(can-utils python3-can qemu-system-x86 busybox-static cpio iproute2)
+
+# By hand only (scripts/tidy): too slow for CI.
+BIRP_TIDY_PACKAGES=(clang-tidy)
