@@ -121,8 +121,15 @@ Status decode_leader_fragment(const CanFrame& frame, std::uint32_t base_id,
         decoded.orientation[i] = raw * kQuaternionUnit;
         squares += decoded.orientation[i] * decoded.orientation[i];
       }
-      // Rounding of three components can push the sum a little over 1; more is not a rotation.
-      if (squares > 1.0 + 3.0 * kQuaternionUnit) return Status::Malformed;
+      // Rounding each component by half a unit pushes |v|^2 over 1 by at most about
+      // sum |v_i| / 32767 <= sqrt(3) / 32767; the protocol accepts up to 3 / 32767, refuses more
+      // (not a rotation). Within it, w = 0 and the vector is scaled back to unit length.
+      if (squares > 1.0 + kLeaderClassicVectorSlack) return Status::Malformed;
+      if (squares > 1.0) {
+        const double scale = 1.0 / std::sqrt(squares);
+        for (std::size_t i = 0; i < 3; ++i)
+          decoded.orientation[i] *= scale;
+      }
       decoded.orientation[3] = squares < 1.0 ? std::sqrt(1.0 - squares) : 0.0;
       break;
     }

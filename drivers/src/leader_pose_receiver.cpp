@@ -55,11 +55,12 @@ Status LeaderPoseReceiver::accept(const CanFrame& frame, std::int64_t now_ns) {
 void LeaderPoseReceiver::take(const LeaderPoseMessage& message, std::uint32_t sequence_bits,
                               std::int64_t now_ns) {
   const std::uint32_t mask = sequence_bits == 32 ? 0xFFFF'FFFFU : (1U << sequence_bits) - 1U;
+  const std::uint32_t half_range = mask / 2 + 1;
   if (counters_.poses > 0) {
-    // Newer when ahead by less than half the sequence range (serial number arithmetic).
+    // Newer when ahead by 1 up to half the sequence range, both included (the protocol's rule).
     const std::uint32_t ahead = (message.sequence - latest_.sequence) & mask;
-    if (ahead == 0 || ahead > mask / 2) {
-      ++counters_.stale_or_duplicate;
+    if (ahead == 0 || ahead > half_range) {
+      ++counters_.late_or_duplicate;
       return;
     }
     if (ahead > 1) {

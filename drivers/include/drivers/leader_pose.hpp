@@ -14,6 +14,8 @@ inline constexpr std::uint8_t kLeaderPoseVersion = 1;
 inline constexpr std::uint32_t kLeaderPoseDefaultBaseId = 0x680;
 inline constexpr std::uint8_t kLeaderPoseFdLength = 48;
 inline constexpr double kLeaderPositionRange = 3.2767;  // m, the classic encoding's reach
+// How far over 1 a classic frame's |(qx, qy, qz)|^2 may be (quantisation), in the protocol.
+inline constexpr double kLeaderClassicVectorSlack = 3.0 / 32767.0;
 
 enum class LeaderPoseFormat : std::uint8_t { Classic, Fd };
 

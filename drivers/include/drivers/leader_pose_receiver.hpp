@@ -19,15 +19,15 @@ struct LeaderPoseSample {
   std::int64_t arrival_ns = 0;  // receiver's clock, as given to accept()
 };
 
+// The names are docs/leader-pose-protocol.md's.
 struct LeaderPoseCounters {
   std::uint64_t frames = 0;  // frames of the set, well-formed or not
   std::uint64_t poses = 0;   // complete poses taken
   std::uint64_t malformed = 0;
-  std::uint64_t missed = 0;              // sequence numbers skipped (sum of gap sizes)
-  std::uint64_t gaps = 0;                // gap events
-  std::uint64_t stale_or_duplicate = 0;  // poses not newer than the latest: dropped
-  std::uint64_t incomplete =
-      0;  // classic poses abandoned for a newer sequence before all parts came
+  std::uint64_t missed = 0;             // sequence numbers skipped (sum of gap sizes)
+  std::uint64_t gaps = 0;               // gap events
+  std::uint64_t late_or_duplicate = 0;  // poses not newer than the latest: dropped
+  std::uint64_t incomplete = 0;  // classic poses abandoned for another sequence before complete
 };
 
 // Assembles leader poses from either format, keeps the latest two, and tells a gap in the

@@ -62,9 +62,32 @@ TEST(LeaderPoseReceiver, DropsDuplicatesAndOlderPoses) {
   send_fd(receiver, 99, 3 * kMs);
   send_fd(receiver, 103, 4 * kMs);
   EXPECT_EQ(receiver.counters().poses, 2U);
-  EXPECT_EQ(receiver.counters().stale_or_duplicate, 2U);
+  EXPECT_EQ(receiver.counters().late_or_duplicate, 2U);
   EXPECT_EQ(receiver.counters().missed, 2U);
   EXPECT_EQ(receiver.latest().sequence, 103U);
+}
+
+// docs/leader-pose-protocol.md: a step of 2 up to half the range is a gap of step - 1; a step
+// of more than half the range is backwards (late). At the boundary on both counters.
+TEST(LeaderPoseReceiver, AStepOfHalfTheRangeIsAGapOneMoreIsLate) {
+  struct Case {
+    void (*send)(LeaderPoseReceiver&, std::uint32_t, std::int64_t);
+    std::uint32_t half_range;
+  };
+  for (const Case c : {Case{send_classic, 128U}, Case{send_fd, 0x8000'0000U}}) {
+    LeaderPoseReceiver receiver;
+    c.send(receiver, 10, 1 * kMs);
+    c.send(receiver, 10 + c.half_range, 2 * kMs);
+    EXPECT_EQ(receiver.counters().poses, 2U) << c.half_range;
+    EXPECT_EQ(receiver.counters().gaps, 1U);
+    EXPECT_EQ(receiver.counters().missed, c.half_range - 1U);
+    // From the new latest, a step of half the range plus one lands ahead of it by more than
+    // half: behind it, late.
+    c.send(receiver, 10 + c.half_range + c.half_range + 1U, 3 * kMs);
+    EXPECT_EQ(receiver.counters().poses, 2U);
+    EXPECT_EQ(receiver.counters().late_or_duplicate, 1U);
+    EXPECT_EQ(receiver.counters().gaps, 1U);
+  }
 }
 
 TEST(LeaderPoseReceiver, AStreamThatStopsGoesStale) {

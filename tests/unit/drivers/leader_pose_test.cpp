@@ -102,6 +102,32 @@ TEST(LeaderPose, EncoderRefusesWhatItCannotSend) {
   EXPECT_EQ(encode_leader_pose(sample_message(), 0x7FE, frames), Status::InvalidArgument);
 }
 
+// The classic orientation part: |v|^2 up to 1 + 3/32767 is accepted (quantisation) and comes
+// out a unit quaternion; the next representable vector beyond is refused. In counts of 1/32767:
+// 32767^2 + 313^2 is 332 under 32767 * (32767 + 3), 32767^2 + 314^2 is 295 over it.
+TEST(LeaderPose, TheClassicVectorPartMayExceedUnitLengthByTheQuantisationOnly) {
+  std::array<CanFrame, 3> frames{};
+  ASSERT_EQ(encode_leader_pose(sample_message(), 0x680, frames), Status::Ok);
+  const auto orientation_frame = [&](std::int16_t qx, std::int16_t qy) {
+    CanFrame frame = frames[1];
+    const std::array<std::int16_t, 3> v{qx, qy, 0};
+    for (std::size_t i = 0; i < 3; ++i) {
+      frame.data[2 + 2 * i] = static_cast<std::uint8_t>(static_cast<std::uint16_t>(v[i]) & 0xFF);
+      frame.data[3 + 2 * i] = static_cast<std::uint8_t>(static_cast<std::uint16_t>(v[i]) >> 8);
+    }
+    return frame;
+  };
+  LeaderPoseFragment part;
+  ASSERT_EQ(decode_leader_fragment(orientation_frame(32767, 313), 0x680, part), Status::Ok);
+  double norm = 0.0;
+  for (double q : part.orientation)
+    norm += q * q;
+  EXPECT_NEAR(norm, 1.0, 1e-15);
+  EXPECT_EQ(part.orientation[3], 0.0);
+  EXPECT_EQ(decode_leader_fragment(orientation_frame(32767, 314), 0x680, part), Status::Malformed);
+  EXPECT_EQ(decode_leader_fragment(orientation_frame(-32767, -313), 0x680, part), Status::Ok);
+}
+
 TEST(LeaderPose, DecoderRejectsMalformedFrames) {
   std::array<CanFrame, 3> frames{};
   ASSERT_EQ(encode_leader_pose(sample_message(), 0x680, frames), Status::Ok);
