@@ -9,6 +9,7 @@
 #include <linux/can/raw.h>
 #include <net/if.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 #include <utility>
@@ -58,6 +59,7 @@ BusState bus_state_after(BusState current, const CanFrame& error_frame) {
 
 SocketCanBus::SocketCanBus(SocketCanBus&& other) noexcept
     : fd_(std::exchange(other.fd_, -1)),
+      interface_index_(other.interface_index_),
       options_(other.options_),
       state_(other.state_),
       counters_(other.counters_),
@@ -67,6 +69,7 @@ SocketCanBus& SocketCanBus::operator=(SocketCanBus&& other) noexcept {
   if (this != &other) {
     close();
     fd_ = std::exchange(other.fd_, -1);
+    interface_index_ = other.interface_index_;
     options_ = other.options_;
     state_ = other.state_;
     counters_ = other.counters_;
@@ -115,7 +118,20 @@ Status SocketCanBus::open(const char* interface, const SocketCanOptions& options
   address.can_ifindex = static_cast<int>(index);
   if (bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) return fail(fd);
   fd_ = fd;
+  interface_index_ = index;
   options_ = options;
+  return Status::Ok;
+}
+
+Status SocketCanBus::interface_mtu(int& mtu) {
+  if (fd_ < 0) return Status::NotReady;
+  ifreq request{};
+  if (if_indextoname(interface_index_, request.ifr_name) == nullptr ||
+      ioctl(fd_, SIOCGIFMTU, &request) != 0) {
+    last_errno_ = errno;
+    return Status::IoError;
+  }
+  mtu = request.ifr_mtu;
   return Status::Ok;
 }
 

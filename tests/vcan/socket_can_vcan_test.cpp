@@ -49,6 +49,16 @@ TEST(SocketCanBus, SendsAndReceivesClassicAndFdFramesWithTimestamps) {
   EXPECT_EQ(b.counters().received, 2U);
 }
 
+// run-in-vcan's interface has the FD MTU; a closed bus has no interface to ask.
+TEST(SocketCanBus, TellsTheInterfaceMtu) {
+  SocketCanBus bus = open_vcan();
+  int mtu = 0;
+  ASSERT_EQ(bus.interface_mtu(mtu), Status::Ok) << "errno " << bus.last_errno();
+  EXPECT_EQ(mtu, 72);
+  bus.close();
+  EXPECT_EQ(bus.interface_mtu(mtu), Status::NotReady);
+}
+
 TEST(SocketCanBus, ReceiveWaitsAtMostItsTimeout) {
   SocketCanBus bus = open_vcan();
   CanFrame frame;

@@ -8,7 +8,7 @@
 namespace birp::drivers {
 
 struct SocketCanOptions {
-  bool fd = false;            // CAN_RAW_FD_FRAMES: the interface must have the CAN FD MTU
+  bool fd = false;            // CAN_RAW_FD_FRAMES: FD frames in and out (out: the FD MTU too)
   bool receive_own = false;   // CAN_RAW_RECV_OWN_MSGS
   bool report_errors = true;  // CAN_RAW_ERR_FILTER: controller problems, bus-off, restarts
   RetryPolicy retry;
@@ -36,6 +36,9 @@ class SocketCanBus final : public CanBus {
   [[nodiscard]] BusState state() const override { return state_; }
   [[nodiscard]] BusCounters counters() const override { return counters_; }
 
+  // The bound interface's MTU now (CAN_MTU 16, CANFD_MTU 72): FD frames cross it only at 72.
+  [[nodiscard]] Status interface_mtu(int& mtu);
+
   [[nodiscard]] int last_errno() const { return last_errno_; }
   [[nodiscard]] int native_handle() const { return fd_; }
 
@@ -43,6 +46,7 @@ class SocketCanBus final : public CanBus {
 
  private:
   int fd_ = -1;
+  unsigned interface_index_ = 0;
   SocketCanOptions options_;
   BusState state_ = BusState::ErrorActive;
   BusCounters counters_;
