@@ -16,7 +16,8 @@ endif()
 
 add_library(birp_runtime_loop STATIC
   src/loop_statistics.cpp
-  src/robot_loop.cpp)
+  src/robot_loop.cpp
+  src/run_outcome.cpp)
 target_link_libraries(birp_runtime_loop PUBLIC birp_runtime birp_drivers_core
                                         PRIVATE birp_warnings)
 

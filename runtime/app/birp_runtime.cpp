@@ -2,12 +2,15 @@
 // then brings the follower arm up, controls it every period and shuts down in order.
 #include <cstdio>
 #include <drivers/bus_load.hpp>
+#include <drivers/leader_pose.hpp>
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/socket_can_bus.hpp>
 #include <fstream>
 #include <iterator>
+#include <linux/can.h>
 #include <memory>
 #include <runtime/robot_loop.hpp>
+#include <runtime/run_outcome.hpp>
 #include <string_view>
 #include <tool_support.hpp>
 #include <vector>
@@ -24,6 +27,7 @@ using app::RuntimeOptions;
 
 constexpr int kExitFault = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitNotFinished = 3;
 constexpr std::int64_t kBringUpTimeoutNs = 30'000'000'000;
 
 std::uint64_t controller_clock() {
@@ -148,7 +152,8 @@ drivers::ArmConfig arm_config(const RuntimeOptions& o) {
 }
 
 // The arm's cyclic traffic, plus the leader's poses when they share the bus (three classic
-// frames of 8 bytes per pose, worst-case stuffing).
+// frames of 8 bytes, or one FD frame of 48 without bit rate switch, per pose; worst-case
+// stuffing).
 bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
   drivers::BusLoad load;
   const drivers::Status s = drivers::ArmMaster::check(config, load);
@@ -158,15 +163,20 @@ bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
   }
   double leader = 0.0;
   if (o.leader_bus == o.follower_bus) {
-    const drivers::FrameBits bits = drivers::frame_bits(drivers::FrameFormat::Classic, false, 8);
-    leader = 3.0 * o.leader_rate_hz * bits.nominal_max / o.bitrate;
+    const bool fd = o.leader_format == drivers::FrameFormat::Fd;
+    const drivers::FrameBits bits =
+        drivers::frame_bits(o.leader_format, false, fd ? drivers::kLeaderPoseFdLength : 8);
+    leader = (fd ? 1.0 : 3.0) * o.leader_rate_hz * bits.nominal_max / o.bitrate;
   }
   const double total = load.load_max + leader;
   std::printf("bus load on %s: %u frames per %lld us cycle, %.1f %% (worst case %.1f %%)",
               o.follower_bus.c_str(), load.frames_per_cycle,
               static_cast<long long>(o.cycle_ns / 1000), 100.0 * load.load_min,
               100.0 * load.load_max);
-  if (leader > 0.0) std::printf(" + leader %.1f %% at %.0f Hz", 100.0 * leader, o.leader_rate_hz);
+  if (leader > 0.0) {
+    std::printf(" + leader %.1f %% at %.0f Hz (%s)", 100.0 * leader, o.leader_rate_hz,
+                o.leader_format == drivers::FrameFormat::Fd ? "FD" : "classic");
+  }
   std::printf(" of %u bit/s; limit %.0f %%\n", o.bitrate, 100.0 * config.max_bus_load);
   if (s == drivers::Status::DoesNotFit || total > config.max_bus_load) {
     std::fflush(stdout);  // the numbers above first
@@ -179,7 +189,9 @@ bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
   return true;
 }
 
-void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t control_cycles) {
+// Every counter of docs/leader-pose-protocol.md, and what the run achieved (run_outcome.hpp).
+void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t control_cycles,
+                   const RunAssessment& outcome) {
   const LoopStatistics& st = loop.statistics();
   std::printf("summary: %llu cycles (%llu controlled) of %lld us, %llu overruns\n",
               static_cast<unsigned long long>(loop.cycles()),
@@ -199,10 +211,14 @@ void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t
                 static_cast<unsigned long long>(st.count(s)));
   }
   const drivers::LeaderPoseCounters& lc = loop.leader().counters();
-  std::printf("\nsummary: leader %llu poses, %llu malformed frames, %llu missed in %llu gaps\n",
-              static_cast<unsigned long long>(lc.poses),
-              static_cast<unsigned long long>(lc.malformed),
-              static_cast<unsigned long long>(lc.missed), static_cast<unsigned long long>(lc.gaps));
+  std::printf(
+      "\nsummary: leader on %s: %llu frames, %llu poses, %llu malformed, %llu missed in %llu "
+      "gaps, %llu late or duplicate, %llu incomplete\n",
+      o.leader_bus.c_str(), static_cast<unsigned long long>(lc.frames),
+      static_cast<unsigned long long>(lc.poses), static_cast<unsigned long long>(lc.malformed),
+      static_cast<unsigned long long>(lc.missed), static_cast<unsigned long long>(lc.gaps),
+      static_cast<unsigned long long>(lc.late_or_duplicate),
+      static_cast<unsigned long long>(lc.incomplete));
   const drivers::ArmCounters& ac = loop.arm().counters();
   std::printf("summary: arm %s; %llu frames read, %llu foreign, %llu malformed, %llu not sent\n",
               to_string(loop.arm().phase()), static_cast<unsigned long long>(ac.frames),
@@ -219,9 +235,28 @@ void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t
     if (loop.failure() == LoopFailure::ControllerStartFailed)
       std::printf(" (%s)", to_string(loop.start_status()));
     std::printf("\n");
+  } else if (outcome.outcome == RunOutcome::Failed) {
+    std::printf("summary: FAILED: %s\n", outcome.reason);
+  } else if (outcome.outcome == RunOutcome::NotFinished) {
+    std::printf("summary: not finished: %s\n", outcome.reason);
   } else {
-    std::printf("summary: ok\n");
+    std::printf("summary: finished\n");
   }
+}
+
+// Both leader formats are received (CAN_RAW_FD_FRAMES); an FD leader needs the FD MTU as well.
+bool open_leader_bus(drivers::SocketCanBus& bus, const RuntimeOptions& o) {
+  if (!drivers::tools::open_bus(bus, o.leader_bus.c_str(), true)) return false;
+  int mtu = 0;
+  if (o.leader_format == drivers::FrameFormat::Fd &&
+      (!is_ok(bus.interface_mtu(mtu)) || mtu != CANFD_MTU)) {
+    std::fprintf(stderr,
+                 "error: --leader-format fd, but %s is not a CAN FD interface (MTU %d, not %d): "
+                 "the leader's frames could not arrive\n",
+                 o.leader_bus.c_str(), mtu, static_cast<int>(CANFD_MTU));
+    return false;
+  }
+  return true;
 }
 
 // Paced by absolute deadlines; after an overrun the schedule restarts from now rather than
@@ -238,10 +273,8 @@ int run(const RuntimeOptions& o) {
   std::vector<CycleRecord> log(o.log.empty() ? 0 : static_cast<std::size_t>(logged_s * rate));
   drivers::SocketCanBus arm_bus;
   drivers::SocketCanBus leader_bus;
-  if (!drivers::tools::open_bus(arm_bus, o.follower_bus.c_str(), false) ||
-      !drivers::tools::open_bus(leader_bus, o.leader_bus.c_str(), false)) {
-    return kExitFault;
-  }
+  if (!drivers::tools::open_bus(arm_bus, o.follower_bus.c_str(), false)) return kExitFault;
+  if (!open_leader_bus(leader_bus, o)) return leader_bus.is_open() ? kExitBadInput : kExitFault;
   if (o.realtime) (void)app::enter_realtime(o.priority);
   drivers::tools::install_stop_handlers();
 
@@ -259,22 +292,22 @@ int run(const RuntimeOptions& o) {
   const std::int64_t begin = next;
   std::int64_t control_start = 0;
   std::uint64_t control_cycles = 0;
-  bool stopping = false;
-  bool bring_up_timed_out = false;
+  StopCause cause = StopCause::None;
   while (loop->state() != LoopState::Done) {
     const std::int64_t now = drivers::monotonic_now_ns();
     const bool timed_out = control_start == 0 && now - begin > kBringUpTimeoutNs;
     const bool elapsed = control_start != 0 && o.duration_s > 0.0 &&
                          1e-9 * static_cast<double>(now - control_start) >= o.duration_s;
     const bool finished = o.until_finished && loop->statistics().count(CycleStatus::Finished) > 0;
-    if (!stopping && (drivers::tools::g_stop_requested != 0 || elapsed || finished || timed_out)) {
-      if (timed_out) {
+    if (cause == StopCause::None) {
+      if (drivers::tools::g_stop_requested != 0) cause = StopCause::Signal;
+      if (elapsed) cause = StopCause::Duration;
+      if (finished) cause = StopCause::Finished;
+      if (timed_out) cause = StopCause::BringUpTimeout;
+      if (cause == StopCause::BringUpTimeout)
         std::fprintf(stderr, "error: the arm did not come up within 30 s\n");
-        bring_up_timed_out = true;
-      }
-      if (finished) std::printf("the motion is finished: shutting down\n");
-      stopping = true;
-      loop->request_shutdown();
+      if (cause == StopCause::Finished) std::printf("the motion is finished: shutting down\n");
+      if (cause != StopCause::None) loop->request_shutdown();
     }
     const LoopState before = loop->state();
     loop->cycle(now);
@@ -292,13 +325,22 @@ int run(const RuntimeOptions& o) {
     }
     drivers::sleep_until_ns(next);
   }
-  print_summary(*loop, o, control_cycles);
+  const RunAssessment outcome = assess_run(*loop, cause);
+  print_summary(*loop, o, control_cycles, outcome);
   if (!o.log.empty()) {
     if (!app::write_cycle_log_csv(o.log, {log.data(), loop->logged()})) return kExitFault;
     std::printf("log: %zu cycles in %s%s\n", loop->logged(), o.log.c_str(),
                 loop->unlogged() > 0 ? " (the buffer filled: later cycles not logged)" : "");
   }
-  return loop->failure() == LoopFailure::None && !bring_up_timed_out ? 0 : kExitFault;
+  switch (outcome.outcome) {
+    case RunOutcome::Finished:
+      return 0;
+    case RunOutcome::NotFinished:
+      return kExitNotFinished;
+    case RunOutcome::Failed:
+      break;
+  }
+  return kExitFault;
 }
 
 }  // namespace

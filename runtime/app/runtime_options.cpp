@@ -15,9 +15,11 @@ const char* const kUsage =
 The robot loop (docs/runtime.md): brings the follower arm's CiA 402 drives up on its bus,
 follows the leader's pose stream from the leader bus with the model's leader-follower
 controller, one cycle per period (clock_nanosleep, absolute deadlines), and shuts down in order
-on SIGINT / SIGTERM, after --duration, or once the motion is finished (--until-finished). Exit
-status 0; 1 on a fault or failure; 2 on bad input (usage, model blob, task, a bus configuration
-that does not fit).
+on SIGINT / SIGTERM, after --duration, or once the motion is finished (--until-finished). The
+leader's poses are taken in both formats of docs/leader-pose-protocol.md. Exit status 0 when the
+motion was finished; 3 when the run ended in order without finishing it (no leader, a stale
+leader, stopped early: the summary says which); 1 on a fault or failure; 2 on bad input (usage,
+model blob, task, a bus configuration that does not fit, an FD leader on a classic interface).
 
 Task frames (robot frame, m; those the follower's model uses are required):
   --start-left X,Y,Z   --start-right X,Y,Z   the hands' start frames
@@ -34,6 +36,8 @@ Options:
   --stale-ms MS             leader silence before decelerating and holding (default 50)
   --leader-rate HZ          the leader's pose rate, for the bus load when it shares the bus
                             (default 100)
+  --leader-format classic|fd  what the leader sends: three classic frames per pose (default)
+                            or one 48-byte CAN FD frame (the leader bus must have the FD MTU)
   --leader-base-id ID       first identifier of the leader-pose set (default 0x680)
   --bitrate B               the buses' bit rate (default 1000000)
   --heartbeat-ms MS         the drives' heartbeat period (default 100)
@@ -93,6 +97,10 @@ bool parse_option(std::string_view arg, const char* value, RuntimeOptions& o) {
     return tools::parse_double(value, o.stale_ms) && o.stale_ms > 0.0;
   } else if (arg == "--leader-rate") {
     return tools::parse_double(value, o.leader_rate_hz) && o.leader_rate_hz > 0.0;
+  } else if (arg == "--leader-format") {
+    const std::string_view format = value;
+    if (format != "classic" && format != "fd") return false;
+    o.leader_format = format == "fd" ? drivers::FrameFormat::Fd : drivers::FrameFormat::Classic;
   } else if (arg == "--leader-base-id") {
     return parse_bounded(value, 0, 0x7FC, o.leader_base_id);
   } else if (arg == "--bitrate") {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <drivers/bus_load.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ struct RuntimeOptions {
   std::string log;
   double stale_ms = 50.0;
   double leader_rate_hz = 100.0;  // for the bus-load check when the leader shares the bus
+  // The format the leader sends, for the same check and the interface's MTU (both are received).
+  drivers::FrameFormat leader_format = drivers::FrameFormat::Classic;
   std::uint32_t leader_base_id = 0x680;
   std::uint32_t bitrate = 1'000'000;
   std::uint16_t heartbeat_ms = 100;

@@ -1,6 +1,7 @@
 // birp-runtime end to end on vcan: birp-sim-arm as the follower arm, birp-leader streaming the
 // leader's motion that `birp generate` made for the model `birp fit` learnt from `birp synth`
 // demonstrations, candump -L as the independent witness of what went over the bus.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +27,8 @@ namespace {
 
 using testing::ChildProcess;
 using testing::output_path;
+
+enum class LeaderFormat { Classic, Fd };
 
 // The longest the end-to-end run may control before it counts as not finished, s.
 constexpr int kControlCapS = 60;
@@ -103,7 +106,7 @@ class RuntimeOnVcan : public ::testing::Test {
  protected:
   void SetUp() override {
     interface_ = testing::vcan_interface();
-    bus_ = testing::open_vcan();
+    bus_ = testing::open_vcan(true);  // the leader's FD frames too
     ASSERT_EQ(make_curi_chains({}, chains_), Status::Ok);
   }
 
@@ -120,10 +123,11 @@ class RuntimeOnVcan : public ::testing::Test {
     return static_cast<bool>(file);
   }
 
-  // Each test's files apart, kept for inspection.
+  // Each test's files apart, kept for inspection (a parameterised test's "Name/Value" too).
   static std::string path(const std::string& name) {
-    return output_path(
-        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + name);
+    std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(test.begin(), test.end(), '/', '_');
+    return output_path(test + "_" + name);
   }
 
   std::string runtime_command(const std::string& model, const std::vector<std::string>& extra) {
@@ -183,10 +187,10 @@ class RuntimeOnVcan : public ::testing::Test {
                                              sim_options, path("sim.log")));
   }
 
-  // birp-runtime until it says it controls; then the leader's stream. The watchdogs leave room
-  // for an emulated machine's stalls (a loaded host stops the whole VM for hundreds of ms):
-  // their reactions are the drivers' tests' subject; here a fault is an EMCY.
-  void start_runtime_and_leader(const std::vector<std::string>& extra) {
+  // birp-runtime until it says it controls. The watchdogs leave room for an emulated machine's
+  // stalls (a loaded host stops the whole VM for hundreds of ms): their reactions are the
+  // drivers' tests' subject; here a fault is an EMCY.
+  void start_runtime(const std::vector<std::string>& extra) {
     std::vector<std::string> argv{BIRP_RUNTIME_PATH,
                                   model_,
                                   "--follower-bus",
@@ -218,26 +222,41 @@ class RuntimeOnVcan : public ::testing::Test {
       drivers::sleep_until_ns(drivers::monotonic_now_ns() + 10'000'000);
     }
     ASSERT_TRUE(controlling) << whole_file(out_);
-    ASSERT_TRUE(streamer_.start(
-        {BIRP_LEADER_PATH, "--interface", interface_, "--file", leader_, "--rate", "100"},
-        path("leader.log"), testing::Scheduling::Device))
-        << "cannot start birp-leader";
+  }
+
+  // birp-leader streaming `file` in the given format (the runtime takes both).
+  void start_leader(LeaderFormat format, const std::string& file) {
+    std::vector<std::string> argv{BIRP_LEADER_PATH, "--interface", interface_, "--file", file,
+                                  "--rate",         "100"};
+    if (format == LeaderFormat::Fd) argv.emplace_back("--fd");
+    leader_started_ = streamer_.start(argv, path("leader.log"), testing::Scheduling::Device);
+    ASSERT_TRUE(leader_started_) << "cannot start birp-leader";
     // Its first pose on the bus: it streams, and its signal handlers are in place (a SIGTERM
     // during a slow start would kill it instead of ending it).
+    const std::uint32_t first_id =
+        drivers::kLeaderPoseDefaultBaseId + (format == LeaderFormat::Fd ? 3U : 0U);
     drivers::CanFrame frame;
     const std::int64_t deadline = drivers::monotonic_now_ns() + 30'000'000'000;
     bool streaming = false;
     while (!streaming && drivers::monotonic_now_ns() < deadline) {
-      streaming = is_ok(bus_.receive(frame, 10'000)) && !frame.extended &&
-                  frame.id == drivers::kLeaderPoseDefaultBaseId;
+      streaming = is_ok(bus_.receive(frame, 10'000)) && !frame.extended && frame.id == first_id;
     }
     ASSERT_TRUE(streaming) << "no leader pose on the bus";
+  }
+
+  void start_runtime_and_leader(const std::vector<std::string>& extra,
+                                LeaderFormat format = LeaderFormat::Classic) {
+    start_runtime(extra);
+    if (::testing::Test::HasFatalFailure()) return;
+    start_leader(format, leader_);
   }
 
   // After the runtime ended: the peers stopped, the recording complete and checked against
   // the runtime's log (fault_node: the drive expected to raise EMCY).
   testing::RuntimeBusCheck stop_and_check_bus(int fault_node = 0) {
-    EXPECT_EQ(streamer_.stop(), 0);
+    if (leader_started_) {
+      EXPECT_EQ(streamer_.stop(), 0);
+    }
     EXPECT_EQ(sim_.stop(), 0);
     testing::stop_recording(candump_, bus_, recording_);
     std::printf("%s", whole_file(out_).c_str());
@@ -276,18 +295,32 @@ class RuntimeOnVcan : public ::testing::Test {
   ChildProcess sim_;
   ChildProcess runtime_;
   ChildProcess streamer_;
+  bool leader_started_ = false;
 };
 
-TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
+// The whole loop once per leader format of docs/leader-pose-protocol.md.
+class RuntimeFollowsOnVcan : public RuntimeOnVcan,
+                             public ::testing::WithParamInterface<LeaderFormat> {};
+
+TEST_P(RuntimeFollowsOnVcan, FromBringUpToShutdownWitnessedByCandump) {
+  const bool fd = GetParam() == LeaderFormat::Fd;
   prepare_pouring();
   start_bus();
   // Until the motion is finished: the phase advances one period per cycle (a late SYNC delays
   // the drives' targets, it does not make them jump), so an emulated machine's overruns stretch
   // the motion in wall-clock time (its 5.5 s of cycles, settling included, took 10 s sanitized
   // and 19 s in the arm64 VM on CI).
-  start_runtime_and_leader({"--until-finished", "--duration", std::to_string(kControlCapS)});
+  std::vector<std::string> options{"--until-finished", "--duration", std::to_string(kControlCapS)};
+  if (fd) options.insert(options.end(), {"--leader-format", "fd"});
+  start_runtime_and_leader(options, GetParam());
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(kControlCapS + 60)), 0) << whole_file(out_);
-  EXPECT_NE(whole_file(out_).find("the motion is finished: shutting down"), std::string::npos);
+  const std::string said = whole_file(out_);
+  EXPECT_NE(said.find("the motion is finished: shutting down"), std::string::npos);
+  EXPECT_NE(said.find("summary: finished"), std::string::npos) << said;
+  EXPECT_NE(said.find(fd ? "at 100 Hz (FD)" : "at 100 Hz (classic)"), std::string::npos) << said;
+  EXPECT_NE(said.find(" 0 malformed, 0 missed in 0 gaps, 0 late or duplicate, 0 incomplete"),
+            std::string::npos)
+      << said;
   // The bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
   const testing::RuntimeBusCheck bus = stop_and_check_bus();
 
@@ -330,7 +363,7 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
   // receding 50-step (1.5 s) horizon with the leader as it arrived (classic frames quantise it
   // to 0.1 mm), the offline one over the whole motion with the exact leader. Measured: 2-3 mm
   // (hand to offline end); 1 cm is a few times that and far below the 32 cm the hand travels and
-  // the 5.6 cm the leader's end moved.
+  // the 5.6 cm the leader's end moved. The FD frame carries the leader in single precision.
   EXPECT_LT((commanded - reference).norm(), 0.01);
   EXPECT_LT((hand.translation - offline_end).norm(), 0.01)
       << "arm " << hand.translation.transpose() << ", offline " << offline_end.transpose()
@@ -340,15 +373,65 @@ TEST_F(RuntimeOnVcan, FollowsTheLeaderFromBringUpToShutdownWitnessedByCandump) {
               vector_text(reference).c_str(), vector_text(offline_end).c_str());
 }
 
+INSTANTIATE_TEST_SUITE_P(LeaderFormats, RuntimeFollowsOnVcan,
+                         ::testing::Values(LeaderFormat::Classic, LeaderFormat::Fd),
+                         [](const ::testing::TestParamInfo<LeaderFormat>& format) {
+                           return std::string(format.param == LeaderFormat::Fd ? "Fd" : "Classic");
+                         });
+
+// Ended in order but the task not done: a distinct status (3) and the reason.
+TEST_F(RuntimeOnVcan, ARunThatNeverHearsItsLeaderIsNotFinished) {
+  prepare_pouring();
+  start_bus();
+  start_runtime({"--duration", "3"});
+  EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 3) << whole_file(out_);
+  (void)stop_and_check_bus();
+  const std::string said = whole_file(out_);
+  EXPECT_NE(said.find("summary: not finished: no pose ever arrived from the leader"),
+            std::string::npos)
+      << said;
+  EXPECT_EQ(RuntimeLog(log_).count("status", "tracking"), 0U);
+}
+
+TEST_F(RuntimeOnVcan, ARunEndingOnAStaleLeaderIsNotFinished) {
+  prepare_pouring();
+  // The leader's first second only: then it falls silent, mid-motion.
+  const std::string short_leader = path("leader-short.csv");
+  {
+    std::ifstream full(leader_);
+    std::ofstream cut(short_leader);
+    std::string line;
+    for (int n = 0; n <= 100 && std::getline(full, line); ++n)
+      cut << line << "\n";
+  }
+  start_bus();
+  start_runtime({"--duration", "6"});
+  start_leader(LeaderFormat::Classic, short_leader);
+  EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 3) << whole_file(out_);
+  (void)stop_and_check_bus();
+  const std::string said = whole_file(out_);
+  EXPECT_NE(
+      said.find("summary: not finished: it ended holding: the leader's stream had gone stale"),
+      std::string::npos)
+      << said;
+  const RuntimeLog entries(log_);
+  EXPECT_GT(entries.count("status", "tracking"), 0U);
+  EXPECT_GT(entries.count("status", "holding: leader stale"), 0U);
+  EXPECT_EQ(entries.count("status", "finished"), 0U);
+}
+
 TEST_F(RuntimeOnVcan, SigtermShutsTheArmDownInOrder) {
   prepare_pouring();
   start_bus();
   start_runtime_and_leader({});  // no --duration: until a signal
   drivers::sleep_until_ns(drivers::monotonic_now_ns() + 1'500'000'000);
   ASSERT_TRUE(runtime_.running()) << whole_file(out_);
-  EXPECT_EQ(runtime_.stop(), 0) << whole_file(out_);  // SIGTERM, then its exit status
+  // SIGTERM, then its exit status: shut down in order, the motion not finished.
+  EXPECT_EQ(runtime_.stop(), 3) << whole_file(out_);
   (void)stop_and_check_bus();  // includes the disable and NMT pre-operational sequence
-  EXPECT_NE(whole_file(out_).find("summary: ok"), std::string::npos);
+  EXPECT_NE(
+      whole_file(out_).find("summary: not finished: a signal stopped it before the motion was"),
+      std::string::npos);
   const RuntimeLog entries(log_);
   EXPECT_GT(entries.count("status", "tracking"), 0U);
   EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
@@ -367,8 +450,16 @@ TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZer
   EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
 }
 
-// Refused before any frame: a corrupt blob, and a cycle the bus cannot carry.
+// Refused before any frame: a corrupt blob, a cycle the bus cannot carry, an FD leader on an
+// interface that cannot carry FD frames (a second vcan with the classic MTU).
 TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
+  const std::string classic_interface = "birpclassic0";
+  const std::string link = "ip link set dev " + classic_interface;
+  ASSERT_EQ(run("(ip link show dev " + classic_interface + " > /dev/null 2>&1 || ip link add dev " +
+                classic_interface + " type vcan) && " + link + " down && " + link + " mtu 16 && " +
+                link + " up"),
+            0)
+      << "cannot make the classic vcan interface (root in the VM is needed)";
   std::string blob = whole_file(std::string(BIRP_VCAN_SOURCE_DIR) + "/../golden/model_v1_d3.birp");
   ASSERT_GT(blob.size(), 100U);
   const std::string good = path("golden.birp");
@@ -386,7 +477,10 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
       {runtime_command(corrupt, {"--start-left 0.6,0.2,1.0"}), "is not a valid model blob"},
       {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
                               "--cycle-us 1000"}),
-       "does not fit the bus"}};
+       "does not fit the bus"},
+      {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
+                              "--leader-bus", classic_interface, "--leader-format fd"}),
+       "is not a CAN FD interface (MTU 16, not 72)"}};
   for (const Case& c : cases) {
     ChildProcess candump;
     const std::string recording = testing::local_path("runtime_refused.candump.log");

@@ -16,7 +16,10 @@ class LoopStatistics {
   static constexpr std::size_t kStatuses = 6;   // CycleStatus values
 
   void add_compute(std::uint64_t ns);
-  void add_status(CycleStatus status) { ++status_[static_cast<std::size_t>(status)]; }
+  void add_status(CycleStatus status) {
+    ++status_[static_cast<std::size_t>(status)];
+    last_status_ = status;
+  }
   void add_overrun() { ++overruns_; }
   void add_loop(std::uint64_t ns) {
     if (ns > max_loop_ns_) max_loop_ns_ = ns;
@@ -31,6 +34,8 @@ class LoopStatistics {
   [[nodiscard]] std::uint64_t count(CycleStatus status) const {
     return status_[static_cast<std::size_t>(status)];
   }
+  // The latest controlled cycle's status (NotStarted before the first).
+  [[nodiscard]] CycleStatus last_status() const { return last_status_; }
 
  private:
   std::array<std::uint32_t, kBins> bins_{};
@@ -39,6 +44,7 @@ class LoopStatistics {
   std::uint64_t overruns_ = 0;
   std::uint64_t max_ns_ = 0;
   std::uint64_t max_loop_ns_ = 0;
+  CycleStatus last_status_ = CycleStatus::NotStarted;
 };
 
 }  // namespace birp::runtime

@@ -2,6 +2,7 @@
 // poses, and the controller on the golden model, cycled in lock step.
 #include <drivers/leader_pose.hpp>
 #include <runtime/robot_loop.hpp>
+#include <runtime/run_outcome.hpp>
 #include <vector>
 
 #include "../../support/allocation_counter.hpp"
@@ -40,10 +41,12 @@ struct LoopRig {
     return sim;
   }
 
-  // The leader's pose, a slow circle in front of the robot, three classic frames.
+  // The leader's pose, a slow circle in front of the robot (stopped where it is once
+  // leader_moves is false), three classic frames.
   void send_leader_pose() {
     drivers::LeaderPoseMessage message;
-    const double t = 1e-9 * static_cast<double>(g_now);
+    if (leader_moves) leader_time = 1e-9 * static_cast<double>(g_now);
+    const double t = leader_time;
     message.pose.position = {0.6 + 0.05 * std::cos(t), 0.05 * std::sin(t), 1.0};
     message.sequence = sequence++;
     message.timestamp_us = static_cast<std::uint64_t>(g_now / 1000);
@@ -82,6 +85,8 @@ struct LoopRig {
   RobotLoop loop{*fixture.controller, arm_bus, leader_bus, test_clock};
   std::vector<CycleRecord> log = std::vector<CycleRecord>(20'000);
   std::uint32_t sequence = 0;
+  bool leader_moves = true;
+  double leader_time = 0.0;
 };
 
 TEST(RobotLoop, BringsUpControlsAndShutsDownWithoutAllocatingInTheCycle) {
@@ -142,6 +147,67 @@ TEST(RobotLoop, RefusesALeaderBaseThatIsNotAFourIdentifierBlock) {
   EXPECT_EQ(rig->loop.start(rig->config, Arm::Left, 0x681, rig->log, g_now),
             drivers::Status::InvalidArgument);
   EXPECT_EQ(rig->loop.state(), LoopState::Done);
+}
+
+// Success is a finished motion, whatever stopped the run; without one the outcome says why.
+TEST(RobotLoop, ARunWithoutItsLeaderIsNotFinished) {
+  auto rig = std::make_unique<LoopRig>();
+  ASSERT_EQ(
+      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
+      drivers::Status::Ok);
+  ASSERT_TRUE(rig->run_until(LoopState::Controlling, 2000, false));
+  for (int k = 0; k < 100; ++k)
+    rig->cycle(false);
+  rig->loop.request_shutdown();
+  ASSERT_TRUE(rig->run_until(LoopState::Done, 500, false));
+  EXPECT_EQ(rig->loop.statistics().last_status(), CycleStatus::WaitingForLeader);
+  const RunAssessment silent = assess_run(rig->loop, StopCause::Duration);
+  EXPECT_EQ(silent.outcome, RunOutcome::NotFinished);
+  EXPECT_STREQ(silent.reason, "no pose ever arrived from the leader");
+}
+
+TEST(RobotLoop, ARunEndingOnAStaleLeaderOrStoppedEarlyIsNotFinishedAFinishedOneIs) {
+  auto rig = std::make_unique<LoopRig>();
+  ASSERT_EQ(
+      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
+      drivers::Status::Ok);
+  ASSERT_TRUE(rig->run_until(LoopState::Controlling, 2000, false));
+  for (int k = 0; k < 100; ++k)
+    rig->cycle(true);
+  ASSERT_EQ(rig->loop.statistics().last_status(), CycleStatus::Tracking);
+  EXPECT_STREQ(assess_run(rig->loop, StopCause::Signal).reason,
+               "a signal stopped it before the motion was finished");
+  EXPECT_STREQ(assess_run(rig->loop, StopCause::Duration).reason,
+               "the duration ended before the motion was finished");
+  for (int k = 0; k < 50; ++k)  // 200 ms of silence, four times the stale timeout
+    rig->cycle(false);
+  ASSERT_EQ(rig->loop.statistics().last_status(), CycleStatus::HoldingStaleLeader);
+  const RunAssessment stale = assess_run(rig->loop, StopCause::Duration);
+  EXPECT_EQ(stale.outcome, RunOutcome::NotFinished);
+  EXPECT_STREQ(stale.reason, "it ended holding: the leader's stream had gone stale");
+  // The leader back, still, until the motion is finished (the follower settles at its end);
+  // its later silence no longer matters.
+  rig->leader_moves = false;
+  for (int k = 0; k < 20'000 && rig->loop.statistics().count(CycleStatus::Finished) == 0; ++k)
+    rig->cycle(true);
+  ASSERT_GT(rig->loop.statistics().count(CycleStatus::Finished), 0U);
+  for (int k = 0; k < 50; ++k)
+    rig->cycle(false);
+  EXPECT_EQ(assess_run(rig->loop, StopCause::Signal).outcome, RunOutcome::Finished);
+  EXPECT_EQ(assess_run(rig->loop, StopCause::BringUpTimeout).outcome, RunOutcome::Failed);
+}
+
+TEST(RobotLoop, AFaultedRunFailed) {
+  drivers::SimulatedArmConfig sim = LoopRig::arm_at_ready();
+  sim.faults[3] = {drivers::InjectedFault::Emergency, 300};
+  auto rig = std::make_unique<LoopRig>(sim);
+  ASSERT_EQ(
+      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
+      drivers::Status::Ok);
+  ASSERT_TRUE(rig->run_until(LoopState::Done, 5000, true));
+  const RunAssessment failed = assess_run(rig->loop, StopCause::None);
+  EXPECT_EQ(failed.outcome, RunOutcome::Failed);
+  EXPECT_STREQ(failed.reason, to_string(LoopFailure::DriveFault));
 }
 
 TEST(LoopStatistics, MedianAndMaximumOfComputeTimes) {
