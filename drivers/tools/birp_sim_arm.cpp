@@ -6,10 +6,11 @@
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/simulated_arm.hpp>
 #include <drivers/system_integer.hpp>
-#include <fstream>
+#include <sstream>
 #include <string>
 #include <string_view>
 
+#include "bounded_file.hpp"
 #include "tool_support.hpp"
 
 namespace {
@@ -36,12 +37,17 @@ CAN interface, until SIGINT/SIGTERM or --duration. Encoder scaling: CURI's defau
   --help
 )";
 
+// A few lines per joint: anything near this bound is not a limits file.
+constexpr std::size_t kMaxLimitsBytes = 64 * 1024;
+
 bool read_limits(const char* path, SimulatedArmConfig& config) {
-  std::ifstream file(path);
-  if (!file) {
-    std::fprintf(stderr, "error: cannot open %s\n", path);
+  std::string text;
+  std::string error;
+  if (!tools::read_bounded_file(path, kMaxLimitsBytes, text, error)) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
     return false;
   }
+  std::istringstream file(std::move(text));
   std::string line;
   std::size_t joint = 0;
   for (int number = 1; std::getline(file, line); ++number) {

@@ -3,19 +3,18 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 
+#include "bounded_file.hpp"
 #include "tool_support.hpp"
 
 namespace birp::drivers::tools {
 
 bool read_trajectory_csv(const char* path, std::vector<TrajectorySample>& samples,
                          std::string& error) {
-  std::ifstream file(path);
-  if (!file) {
-    error = std::string("cannot open ") + path;
-    return false;
-  }
+  std::string text;
+  if (!read_bounded_file(path, kMaxTrajectoryBytes, text, error)) return false;
+  std::istringstream file(std::move(text));
   std::string line;
   std::getline(file, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();

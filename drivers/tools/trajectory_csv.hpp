@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <drivers/leader_pose.hpp>
 #include <string>
 #include <vector>
@@ -14,8 +15,12 @@ struct TrajectorySample {
   LeaderPose pose;
 };
 
+// A trajectory file's bound: 64 MiB, over an hour of 100 Hz samples written at full precision.
+inline constexpr std::size_t kMaxTrajectoryBytes = std::size_t{64} << 20U;
+
 // False with a message naming the line for a missing file, a wrong header, a bad number, a
-// non-increasing time, a quaternion far from unit length, or fewer than one sample.
+// non-increasing time, a quaternion far from unit length, or fewer than one sample; also for
+// what is not a regular file of at most kMaxTrajectoryBytes.
 [[nodiscard]] bool read_trajectory_csv(const char* path, std::vector<TrajectorySample>& samples,
                                        std::string& error);
 

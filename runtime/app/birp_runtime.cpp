@@ -1,16 +1,16 @@
 // birp-runtime: the robot loop (docs/runtime.md). Validates everything before touching a bus,
 // then brings the follower arm up, controls it every period and shuts down in order.
+#include <bounded_file.hpp>
 #include <cstdio>
 #include <drivers/bus_load.hpp>
 #include <drivers/leader_pose.hpp>
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/socket_can_bus.hpp>
-#include <fstream>
-#include <iterator>
 #include <linux/can.h>
 #include <memory>
 #include <runtime/robot_loop.hpp>
 #include <runtime/run_outcome.hpp>
+#include <string>
 #include <string_view>
 #include <tool_support.hpp>
 #include <vector>
@@ -34,14 +34,21 @@ std::uint64_t controller_clock() {
   return static_cast<std::uint64_t>(drivers::monotonic_now_ns());
 }
 
-bool read_file(const std::string& path, std::vector<std::byte>& bytes) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return false;
-  const std::vector<char> chars{std::istreambuf_iterator<char>(file), {}};
-  bytes.resize(chars.size());
-  for (std::size_t i = 0; i < chars.size(); ++i)
-    bytes[i] = static_cast<std::byte>(chars[i]);
-  return !file.bad();
+// Far above any blob of the robot's capacities (the pouring demo's is 3.4 KB): a bound, so that a
+// device or a huge file given as the model is refused instead of read without end.
+constexpr std::size_t kMaxModelBytes = std::size_t{1} << 20U;
+
+bool read_model_file(const std::string& path, std::vector<std::byte>& bytes) {
+  std::string text;
+  std::string error;
+  if (!drivers::tools::read_bounded_file(path.c_str(), kMaxModelBytes, text, error)) {
+    std::fprintf(stderr, "error: cannot read the model blob: %s\n", error.c_str());
+    return false;
+  }
+  bytes.resize(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i)
+    bytes[i] = static_cast<std::byte>(text[i]);
+  return true;
 }
 
 const char* arm_name(Arm a) {
@@ -105,10 +112,7 @@ TaskParameters<double, 3> task_from(const RuntimeOptions& o) {
 // Validates the blob and binds the follower's model to the task: nothing has touched a bus yet.
 bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
   std::vector<std::byte> blob;
-  if (!read_file(o.model, blob)) {
-    std::fprintf(stderr, "error: cannot read the model blob %s\n", o.model.c_str());
-    return false;
-  }
+  if (!read_model_file(o.model, blob)) return false;
   if (o.objects.size() > TaskParameters<double, 3>::kMaxObjects) {
     std::fprintf(stderr, "error: at most %d --object frames\n",
                  TaskParameters<double, 3>::kMaxObjects);

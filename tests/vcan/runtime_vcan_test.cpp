@@ -451,7 +451,8 @@ TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZer
 }
 
 // Refused before any frame: a corrupt blob, a cycle the bus cannot carry, an FD leader on an
-// interface that cannot carry FD frames (a second vcan with the classic MTU).
+// interface that cannot carry FD frames (a second vcan with the classic MTU), a directory or a
+// never-ending device as the model.
 TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
   const std::string classic_interface = "birpclassic0";
   const std::string link = "ip link set dev " + classic_interface;
@@ -480,7 +481,10 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
        "does not fit the bus"},
       {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
                               "--leader-bus", classic_interface, "--leader-format fd"}),
-       "is not a CAN FD interface (MTU 16, not 72)"}};
+       "is not a CAN FD interface (MTU 16, not 72)"},
+      {runtime_command(testing::output_path(""), {"--start-left 0.6,0.2,1.0"}),
+       "is a directory, not a file"},
+      {runtime_command("/dev/zero", {"--start-left 0.6,0.2,1.0"}), "is a device, not a file"}};
   for (const Case& c : cases) {
     ChildProcess candump;
     const std::string recording = testing::local_path("runtime_refused.candump.log");

@@ -54,5 +54,13 @@ TEST(TrajectoryCsv, RefusesBadFilesNamingTheLine) {
   EXPECT_TRUE(samples.empty());
 }
 
+// A stream that never ends (a device) is refused, not read until memory runs out.
+TEST(TrajectoryCsv, RefusesWhatIsNotAFile) {
+  std::vector<TrajectorySample> samples;
+  std::string error;
+  EXPECT_FALSE(read_trajectory_csv("/dev/zero", samples, error));
+  EXPECT_EQ(error, "/dev/zero is a device, not a file");
+}
+
 }  // namespace
 }  // namespace birp::drivers::tools
