@@ -59,9 +59,13 @@ class LiteralParser {
     skip_space();
     if (at_ >= text_.size()) fail("unexpected end");
     const char c = text_[at_];
-    if (c == '{') return dict();
-    if (c == '[') return sequence('[', ']');
-    if (c == '(') return sequence('(', ')');
+    if (c == '{' || c == '[' || c == '(') {
+      // The parser recurses per level: a bound, or a hostile header overflows the stack.
+      if (++depth_ > kMaxDepth) fail("nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      Literal v = c == '{' ? dict() : sequence(c, c == '[' ? ']' : ')');
+      --depth_;
+      return v;
+    }
     if (c == '\'' || c == '"') return {string()};
     if (text_.substr(at_, 4) == "True") {
       at_ += 4;
@@ -118,9 +122,13 @@ class LiteralParser {
     return {entries};
   }
 
+  // A structured array's header nests four deep (dict, field list, field tuple, shape tuple).
+  static constexpr int kMaxDepth = 16;
+
   std::string_view text_;
   std::string source_;
   std::size_t at_ = 0;
+  int depth_ = 0;
 };
 
 struct Field {
@@ -238,7 +246,9 @@ Table read_npy_table(const std::filesystem::path& path) {
   for (const Field& f : fields)
     record += f.size;
   const std::size_t data = header_start + header_length;
-  if (bytes.size() - data != rows * record) {
+  // Divided, not multiplied: rows * record can wrap around and match a short file.
+  const std::size_t available = bytes.size() - data;
+  if (record == 0 || available % record != 0 || available / record != rows) {
     throw std::invalid_argument(source + ": " + std::to_string(bytes.size() - data) +
                                 " data bytes for " + std::to_string(rows) + " records of " +
                                 std::to_string(record) + " (truncated?)");
