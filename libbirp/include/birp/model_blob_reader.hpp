@@ -136,6 +136,11 @@ class BlobParser {
       }
       out_.label[i] = static_cast<char>(c);
     }
+    // Consumers print it as a C string: a label filling all 40 bytes would run past them.
+    if (!ended) {
+      return fail(Status::InvalidArgument, blob::kLabelOffset + blob::kLabelSize - 1,
+                  "label (at most 39 characters, NUL-terminated)");
+    }
     return true;
   }
 

@@ -85,8 +85,9 @@ template <typename S, int D, int K, int P>
 
 // The model blob of docs/model-blob.md (every offset and size from model_blob_format.hpp), reals
 // rounded to binary32. InvalidArgument for what the format cannot hold: a label that is not
-// printable ASCII, counts above 255, D above 255. The values themselves are checked by reading
-// the blob back (read_model_blob), which `birp fit` does before writing the file.
+// printable ASCII or not NUL-terminated within its 40 bytes, counts above 255, D above 255. The
+// values themselves are checked by reading the blob back (read_model_blob), which `birp fit` does
+// before writing the file.
 template <typename S, int D, int K, int P>
 [[nodiscard]] Status write_model_blob(const BimanualModel<S, D, K, P>& model,
                                       std::vector<std::byte>& out) {
@@ -99,7 +100,8 @@ template <typename S, int D, int K, int P>
       return Status::InvalidArgument;
     }
   }
-  detail::ByteWriter w(blob::kHeaderSize);  // reserved fields stay zero
+  if (!label_ended) return Status::InvalidArgument;  // the reader needs its terminator
+  detail::ByteWriter w(blob::kHeaderSize);           // reserved fields stay zero
   for (std::size_t i = 0; i < blob::kMagic.size(); ++i)
     w.u8_at(blob::kMagicOffset + i, static_cast<std::uint8_t>(blob::kMagic[i]));
   w.u16_at(blob::kVersionMajorOffset, blob::kVersionMajor);

@@ -147,6 +147,12 @@ TEST(ModelBlobReader, RefusesEveryFieldClassWithItsReason) {
        Status::InvalidArgument, "max precision < min precision"},
       {"label", [](Bytes& b) { b[blob::kLabelOffset + 2] = std::byte{0x07}; },
        Status::InvalidArgument, "label (printable ASCII)"},
+      {"label without terminator",
+       [](Bytes& b) {
+         for (std::size_t i = 0; i < blob::kLabelSize; ++i)
+           b[blob::kLabelOffset + i] = std::byte{'a'};
+       },
+       Status::InvalidArgument, "label (at most 39 characters, NUL-terminated)"},
       {"section role", [](Bytes& b) { b[kSection0] = std::byte{1}; }, Status::InvalidArgument,
        "section role (left, right, relative in order)"},
       {"zero components", [](Bytes& b) { b[kSection0 + 1] = std::byte{0}; },

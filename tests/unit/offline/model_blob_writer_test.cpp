@@ -90,6 +90,9 @@ TEST(ModelBlobWriter, RefusesWhatTheFormatCannotHold) {
   bad.label[30] = 'x';  // text after the NUL padding
   EXPECT_EQ(write_model_blob(bad, blob), Status::InvalidArgument);
   bad = model;
+  bad.label.fill('a');  // no terminator
+  EXPECT_EQ(write_model_blob(bad, blob), Status::InvalidArgument);
+  bad = model;
   bad.arm[1].components = 0;
   EXPECT_EQ(write_model_blob(bad, blob), Status::InvalidArgument);
 }
