@@ -93,6 +93,7 @@ MotiveTake read_motive_take(const std::filesystem::path& path,
   const std::vector<std::string_view> axes = split_fields(lines[axis_row]);
   const std::size_t columns = axes.size();
   std::map<std::string, std::array<std::size_t, 7>> body_columns;
+  std::map<std::string, std::size_t> repeated;  // a name given to two bodies: its second column
   for (std::size_t c = 2; c < columns; ++c) {
     if (c >= types.size() || c >= names.size() || c >= kinds.size()) break;
     if (types[c] != "Rigid Body") continue;
@@ -103,6 +104,7 @@ MotiveTake read_motive_take(const std::filesystem::path& path,
     }
     for (std::size_t k = 0; k < kBodyColumns.size(); ++k) {
       if (kinds[c] == kBodyColumns[k].first && axes[c] == kBodyColumns[k].second) {
+        if (body_columns[name][k] != 0) repeated.emplace(name, c);
         body_columns[name][k] = c;
       }
     }
@@ -114,6 +116,11 @@ MotiveTake read_motive_take(const std::filesystem::path& path,
       for (const std::string& b : take.rigid_bodies)
         known += (known.empty() ? "" : ", ") + b;
       fail(name_row, "no rigid body '" + body + "' (rigid bodies: " + known + ")");
+    }
+    // Which of the two was meant cannot be told: taking either would be a silent guess.
+    if (const auto twice = repeated.find(body); twice != repeated.end()) {
+      fail(name_row, "two rigid bodies are named '" + body + "' (the second from column " +
+                         std::to_string(twice->second + 1) + "): rename one in Motive");
     }
     for (std::size_t k = 0; k < kBodyColumns.size(); ++k) {
       if (it->second[k] == 0) {

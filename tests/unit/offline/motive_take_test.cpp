@@ -151,6 +151,18 @@ TEST(MotiveTake, NamesMissingBodies) {
   EXPECT_NE(import_error(BrokenCopy(lines).path).find("no rigid body 'Left'"), std::string::npos);
 }
 
+// Two rigid bodies under one name: which one is meant cannot be told, so neither is taken.
+TEST(MotiveTake, RefusesARigidBodyNameGivenTwice) {
+  std::vector<std::string> lines = take_lines();
+  std::size_t at = 0;
+  while ((at = lines[3].find(",Box,")) != std::string::npos)
+    lines[3].replace(at, 5, ",Right,");
+  const std::string error = import_error(BrokenCopy(lines).path, {"Left", "Right"});
+  EXPECT_NE(error.find("two rigid bodies are named 'Right' (the second from column "),
+            std::string::npos)
+      << error;
+}
+
 TEST(MotiveTake, RefusesUnknownUnitsAndRotationTypes) {
   std::vector<std::string> lines = take_lines();
   const auto with = [&](const std::string& from, const std::string& to) {
