@@ -35,6 +35,7 @@ target_link_libraries(birp_offline PUBLIC birp::birp PRIVATE nlohmann_json::nloh
 add_executable(birp_cli
   cli/arguments.cpp
   cli/birp.cpp
+  cli/distinct_paths.cpp
   cli/fit_command.cpp
   cli/generate_command.cpp
   cli/import_command.cpp

@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "distinct_paths.hpp"
 #include "model_file.hpp"
 #include "progress.hpp"
 
@@ -47,6 +48,60 @@ void fit_and_write(const offline::DemonstrationSet& set, const offline::FrameLay
   // Read back through the robot's validator before anything is written.
   (void)load_model<D>(ModelFile{blob, D}, "the fitted model");
   offline::write_bytes_atomically(output, blob);
+}
+
+// The EM and tracking settings, checked before any file is read.
+offline::FitOptions fit_options(const Arguments& args) {
+  offline::FitOptions options;
+  options.em.components = args.integer("--components");
+  options.em.regularizer = args.number("--regularizer");
+  options.em.tolerance = args.number("--tolerance");
+  options.em.max_iterations = args.integer("--max-iterations");
+  options.samples = args.integer("--samples");
+  options.tracking.control_cost = args.number("--control-cost");
+  options.tracking.sigma_ctrl = args.number("--sigma-ctrl");
+  options.tracking.min_precision = args.number("--min-precision");
+  options.tracking.max_precision = args.number("--max-precision");
+  options.label = args.given("--label") ? args.value("--label")
+                                        : "birp fit " + args.value("--coordination") +
+                                              " K=" + args.value("--components");
+  if (options.em.components < 1 || options.em.components > offline::kMaxComponents) {
+    throw UsageError("--components must be in [1, " + std::to_string(offline::kMaxComponents) +
+                     "]");
+  }
+  if (options.label.size() >= BimanualModel<double, 2, 1, 1>::kLabelSize) {
+    throw UsageError("--label is longer than 39 characters");
+  }
+  return options;
+}
+
+// What will be fitted, and a warning when the robot's default build could not hold it.
+void report_fit_plan(const offline::DemonstrationSet& set, const offline::FrameLayout& layout,
+                     const offline::FitOptions& options) {
+  std::cerr << set.demos.size() << " demonstrations, " << set.dimension << "-D, "
+            << options.em.components << " components\n";
+  const char* names[] = {"left", "right"};
+  std::size_t largest = layout.relative.size();
+  for (std::size_t h = 0; h < 2; ++h) {
+    std::string list;
+    for (const ModelFrame<double>& f : layout.arm[h])
+      list += (list.empty() ? "" : ", ") + offline::describe(f, layout.objects);
+    std::cerr << "  " << names[h] << " frames: " << list << "\n";
+    largest = std::max(largest, layout.arm[h].size());
+  }
+  if (!layout.relative.empty()) {
+    std::string list;
+    for (const ModelFrame<double>& f : layout.relative)
+      list += (list.empty() ? "" : ", ") + offline::describe(f, layout.objects);
+    std::cerr << "  relative-motion model frames: " << list << "\n";
+  }
+  if (options.em.components > offline::kRuntimeComponents ||
+      largest > static_cast<std::size_t>(offline::kRuntimeFrames)) {
+    std::cerr << "warning: " << options.em.components << " components and " << largest
+              << " frames exceed the runtime's default capacity (K <= "
+              << offline::kRuntimeComponents << ", P <= " << offline::kRuntimeFrames
+              << "): its default build will refuse this model\n";
+  }
 }
 
 }  // namespace
@@ -92,6 +147,14 @@ int fit_command(std::span<char* const> arguments) {
       1, 1);
   if (!args.parse(arguments)) return 0;
   if (!args.given("--output")) throw UsageError("--output is required");
+  const std::string output = args.value("--output");
+  const std::string task_out =
+      args.given("--task-out")
+          ? args.value("--task-out")
+          : std::filesystem::path(output).replace_extension(".task.json").string();
+  require_distinct_outputs({{"DEMOS", args.positionals()[0]}},
+                           {{"--output", output}, {"--task-out", task_out}});
+  const offline::FitOptions options = fit_options(args);
   const offline::DemonstrationSet set = offline::read_demonstrations(args.positionals()[0]);
   const offline::Coordination coordination =
       offline::parse_coordination(args.value("--coordination"));
@@ -100,62 +163,12 @@ int fit_command(std::span<char* const> arguments) {
       args.given("--left-frames") ? args.value("--left-frames") : frames,
       args.given("--right-frames") ? args.value("--right-frames") : frames,
       args.value("--relative-frames"), coordination, args.number("--sigma-repr"), set);
-
-  offline::FitOptions options;
-  options.em.components = args.integer("--components");
-  options.em.regularizer = args.number("--regularizer");
-  options.em.tolerance = args.number("--tolerance");
-  options.em.max_iterations = args.integer("--max-iterations");
-  options.samples = args.integer("--samples");
-  options.tracking.control_cost = args.number("--control-cost");
-  options.tracking.sigma_ctrl = args.number("--sigma-ctrl");
-  options.tracking.min_precision = args.number("--min-precision");
-  options.tracking.max_precision = args.number("--max-precision");
-  options.label = args.given("--label") ? args.value("--label")
-                                        : "birp fit " + args.value("--coordination") +
-                                              " K=" + args.value("--components");
-  if (options.em.components < 1 || options.em.components > offline::kMaxComponents) {
-    throw UsageError("--components must be in [1, " + std::to_string(offline::kMaxComponents) +
-                     "]");
-  }
-  if (options.label.size() >= BimanualModel<double, 2, 1, 1>::kLabelSize) {
-    throw UsageError("--label is longer than 39 characters");
-  }
-
-  std::cerr << set.demos.size() << " demonstrations, " << set.dimension << "-D, "
-            << options.em.components << " components\n";
-  const char* names[] = {"left", "right"};
-  std::size_t largest = layout.relative.size();
-  for (std::size_t h = 0; h < 2; ++h) {
-    std::string list;
-    for (const ModelFrame<double>& f : layout.arm[h])
-      list += (list.empty() ? "" : ", ") + offline::describe(f, layout.objects);
-    std::cerr << "  " << names[h] << " frames: " << list << "\n";
-    largest = std::max(largest, layout.arm[h].size());
-  }
-  if (!layout.relative.empty()) {
-    std::string list;
-    for (const ModelFrame<double>& f : layout.relative)
-      list += (list.empty() ? "" : ", ") + offline::describe(f, layout.objects);
-    std::cerr << "  relative-motion model frames: " << list << "\n";
-  }
-  if (options.em.components > offline::kRuntimeComponents ||
-      largest > static_cast<std::size_t>(offline::kRuntimeFrames)) {
-    std::cerr << "warning: " << options.em.components << " components and " << largest
-              << " frames exceed the runtime's default capacity (K <= "
-              << offline::kRuntimeComponents << ", P <= " << offline::kRuntimeFrames
-              << "): its default build will refuse this model\n";
-  }
-  const std::string output = args.value("--output");
+  report_fit_plan(set, layout, options);
   if (set.dimension == 2) {
     fit_and_write<2>(set, layout, options, output);
   } else {
     fit_and_write<3>(set, layout, options, output);
   }
-  const std::string task_out =
-      args.given("--task-out")
-          ? args.value("--task-out")
-          : std::filesystem::path(output).replace_extension(".task.json").string();
   offline::write_task(offline::mean_task(set, layout.objects), task_out);
   std::cerr << "wrote " << output << " and " << task_out << "\n";
   return 0;

@@ -9,6 +9,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "distinct_paths.hpp"
 #include "model_file.hpp"
 
 namespace birp::cli {
@@ -133,6 +134,9 @@ int generate_command(std::span<char* const> arguments) {
   if (!args.parse(arguments)) return 0;
   if (!args.given("--output")) throw UsageError("--output is required");
   const std::string source = args.positionals()[0];
+  std::vector<NamedPath> inputs = given_paths(args, {"--task", "--leader-trajectory"});
+  inputs.push_back({"MODEL", source});
+  require_distinct_outputs(inputs, given_paths(args, {"--output", "--leader-csv"}));
   const ModelFile file = read_model_file(source);
   return file.dimension == 2 ? generate<2>(args, file, source) : generate<3>(args, file, source);
 }

@@ -6,6 +6,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "distinct_paths.hpp"
 
 namespace birp::cli {
 
@@ -39,6 +40,7 @@ int import_command(std::span<char* const> arguments) {
     throw UsageError("--left and --right are required");
   if (!args.given("--output") && !args.given("--list-segments"))
     throw UsageError("--output is required");
+  require_distinct_outputs({{"TAKE", args.positionals()[1]}}, given_paths(args, {"--output"}));
   offline::MotiveImportOptions options;
   options.left = args.value("--left");
   options.right = args.value("--right");

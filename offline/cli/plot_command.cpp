@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "commands.hpp"
+#include "distinct_paths.hpp"
 #include "model_file.hpp"
 
 namespace birp::cli {
@@ -59,6 +60,9 @@ int plot_command(std::span<char* const> arguments) {
       0, 0);
   if (!args.parse(arguments)) return 0;
   if (!args.given("--output")) throw UsageError("--output is required");
+  require_distinct_outputs(
+      given_paths(args, {"--demos", "--model", "--task", "--motion", "--baseline"}),
+      given_paths(args, {"--output"}));
   if (!args.given("--demos") && !args.given("--motion")) {
     throw UsageError("nothing to draw: give --demos and/or --motion");
   }

@@ -137,6 +137,51 @@ TEST(Cli, PouringLeaderFollowerPipeline) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.csv"));
 }
 
+// No command overwrites one of its inputs, or writes two outputs to one file: refused (exit 2,
+// both named) before any work, whatever the path's spelling, the input left as it was.
+TEST(Cli, NoOutputOverwritesAnInputOrAnotherOutput) {
+  const TempDir dir;
+  ASSERT_EQ(birp(dir, "synth pouring --demos 3 -o pour.csv").status, 0);
+  ASSERT_EQ(birp(dir, "fit pour.csv -o pour.birp --coordination none --components 2").status, 0);
+  std::filesystem::copy_file(kTake, dir / "take.csv");
+  std::filesystem::create_directory(dir / "sub");
+  const std::string demos = read(dir / "pour.csv");
+  const std::string model = read(dir / "pour.birp");
+  const std::string take = read(dir / "take.csv");
+  struct Case {
+    std::string args;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {"fit pour.csv -o pour.csv", "--output pour.csv is the input DEMOS"},
+      {"fit pour.csv -o sub/../pour.csv", "--output sub/../pour.csv is the input DEMOS"},
+      {"fit pour.csv -o m.birp --task-out ./pour.csv", "--task-out ./pour.csv is the input DEMOS"},
+      {"fit pour.csv -o m.birp --task-out m.birp", "--task-out and --output are the same file"},
+      {"import motive take.csv --left Left --right Right -o take.csv",
+       "--output take.csv is the input TAKE"},
+      {"generate pour.birp --task pour.task.json -o pour.birp",
+       "--output pour.birp is the input MODEL"},
+      {"generate pour.birp --task pour.task.json -o pour.task.json",
+       "--output pour.task.json is the input --task"},
+      {"generate pour.birp --task pour.task.json -o m.csv --leader-csv ./m.csv",
+       "--leader-csv and --output are the same file"},
+      {"generate pour.birp --task pour.task.json -o sub/m.csv --leader-csv sub/../sub/m.csv",
+       "--leader-csv and --output are the same file"},
+      {"plot --demos pour.csv -o pour.csv", "--output pour.csv is the input --demos"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = birp(dir, c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+  }
+  EXPECT_EQ(read(dir / "pour.csv"), demos);
+  EXPECT_EQ(read(dir / "pour.birp"), model);
+  EXPECT_EQ(read(dir / "take.csv"), take);
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.birp"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "sub" / "m.csv"));
+}
+
 TEST(Cli, ImportsTheRealTakeAndRefusesBrokenOnesWritingNothing) {
   const TempDir dir;
   CliRun r =
