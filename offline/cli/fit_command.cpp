@@ -72,6 +72,19 @@ offline::FitOptions fit_options(const Arguments& args) {
   if (options.label.size() >= BimanualModel<double, 2, 1, 1>::kLabelSize) {
     throw UsageError("--label is longer than 39 characters");
   }
+  // What the blob's validator would refuse only after the whole EM run (docs/model-blob.md).
+  const auto require = [](bool ok, const char* option, const char* rule) {
+    if (!ok) throw UsageError(std::string(option) + " must be " + rule);
+  };
+  require(options.samples >= 2 && options.samples <= 65535, "--samples", "in [2, 65535]");
+  require(options.em.regularizer >= 0.0, "--regularizer", ">= 0");
+  require(options.em.tolerance > 0.0, "--tolerance", "> 0");
+  require(options.em.max_iterations >= 1, "--max-iterations", ">= 1");
+  const TrackingParameters<double>& t = options.tracking;
+  require(t.control_cost > 0.0, "--control-cost", "> 0");
+  require(t.sigma_ctrl >= 0.0, "--sigma-ctrl", ">= 0");
+  require(t.min_precision > 0.0, "--min-precision", "> 0");
+  require(t.max_precision >= t.min_precision, "--max-precision", ">= --min-precision");
   return options;
 }
 

@@ -1,5 +1,6 @@
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <offline/text_fields.hpp>
 #include <stdexcept>
 
@@ -33,7 +34,10 @@ bool parse_number(std::string_view field, double& out) {
   if (field.empty()) return false;
   double value = 0.0;
   const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (error != std::errc() || end != field.data() + field.size()) return false;
+  // "nan" and "inf" parse, but no input of ours means them: refused here, at every entry point.
+  if (error != std::errc() || end != field.data() + field.size() || !std::isfinite(value)) {
+    return false;
+  }
   out = value;
   return true;
 }

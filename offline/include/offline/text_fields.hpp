@@ -10,8 +10,8 @@ namespace birp::offline {
 [[nodiscard]] std::vector<std::string_view> split_fields(std::string_view line,
                                                          char separator = ',');
 
-// A number as written by a person or a program ("1", "-2.5e-3"); false when the whole field is
-// not one (empty, garbage, trailing characters).
+// A finite number as written by a person or a program ("1", "-2.5e-3"); false when the whole
+// field is not one (empty, garbage, trailing characters, nan, inf, out of range).
 [[nodiscard]] bool parse_number(std::string_view field, double& out);
 
 // The shortest text that reads back as exactly `value`.

@@ -70,6 +70,22 @@ TEST(Cli, BadCommandLinesExitWithTwoAndSayWhy) {
   r = birp(dir, "synth bezier2d -o d.csv --demos");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--demos needs a value"), std::string::npos) << r.err;
+  // Settings the blob could not hold are refused before the demonstrations are even read.
+  for (const std::string bad : {"--control-cost 0", "--samples 1", "--tolerance -1",
+                                "--min-precision 10 --max-precision 1", "--sigma-ctrl -2"}) {
+    r = birp(dir, "fit missing.csv -o m.birp " + bad);
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_NE(r.err.find(" must be "), std::string::npos) << bad << ": " << r.err;
+  }
+  // Not-a-number and infinity are refused wherever a number is read.
+  r = birp(dir, "synth pouring -o d.csv --demos nan");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("'nan' is not a number"), std::string::npos) << r.err;
+  ASSERT_EQ(birp(dir, "synth bezier2d -o d.csv").status, 0);
+  r = birp(dir, "plot --motion d.csv --meet nan,0 -o p.svg");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("'nan,0' is not 2 comma-separated numbers"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "p.svg"));
   r = birp(dir, "fit missing.csv -o m.birp");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("cannot open missing.csv"), std::string::npos) << r.err;
