@@ -71,7 +71,11 @@ int generate(const Arguments& args, const ModelFile& file, const std::string& so
     throw std::runtime_error(
         std::string("generation (") + offline::to_string(generation.mode) +
         ") failed: " + to_string(s) +
-        (s == Status::InvalidArgument ? " (does the model support this mode and task?)" : ""));
+        (s == Status::InvalidArgument || s == Status::NonFinite
+             ? " (does the model support this mode and task, and are the task and the leader "
+               "within " +
+                   offline::format_number(offline::kMaxPlausiblePosition) + " of the origin?)"
+             : ""));
   }
   std::cerr << "mode " << offline::to_string(generation.mode) << ": " << motion.states[0].size()
             << " steps of " << motion.time_step << " s";

@@ -205,23 +205,16 @@ class Generator {
   std::array<State, 2> x0_{};
 };
 
-}  // namespace detail
-
-// Generates both arms' motions on the model's phase grid, starting at rest at the task's starts
-// (method.md section 6). `leader` (leader-follower only, may be empty: then the leader's motion
-// is generated from its fixed frames) holds the leader's T states. InvalidArgument for a mode
-// the model cannot do (coordinated without a relative-motion model) or a leader of the wrong
-// length; the failing libbirp call's status otherwise.
+// generate_motion without its final check.
 template <int D>
-[[nodiscard]] Status generate_motion(const OfflineModel<D>& model, const OfflineTask<D>& task,
+[[nodiscard]] Status generate_states(const OfflineModel<D>& model, const OfflineTask<D>& task,
                                      const GenerationOptions& options,
                                      const std::vector<Vec<double, 2 * D>>& leader,
                                      GeneratedMotion<D>& out) {
-  using detail::States;
   if (options.max_iterations < 1 || !(options.tolerance >= 0.0)) return Status::InvalidArgument;
   const bool coordinated =
       options.mode == GenerationMode::Coordinated || options.mode == GenerationMode::All;
-  detail::Generator<D> generator(model, task);
+  Generator<D> generator(model, task);
   if (const Status s = generator.prepare(coordinated); !is_ok(s)) return s;
   out = {};
   out.time_step = model.timing.time_step;
@@ -278,8 +271,8 @@ template <int D>
             return s;
           }
         }
-        out.residual = std::max(detail::largest_position_change<D>(left, previous[0]),
-                                detail::largest_position_change<D>(right, previous[1]));
+        out.residual = std::max(largest_position_change<D>(left, previous[0]),
+                                largest_position_change<D>(right, previous[1]));
         if (out.residual <= options.tolerance) {
           out.converged = true;
           return Status::Ok;
@@ -292,6 +285,37 @@ template <int D>
       return generator.track_coordinated(false, {}, out.states);
   }
   return Status::InvalidArgument;
+}
+
+}  // namespace detail
+
+// No task of a two-armed robot (nor the paper's 2-D examples) reaches this far from its origin.
+inline constexpr double kMaxPlausiblePosition = 1e3;
+
+// Generates both arms' motions on the model's phase grid, starting at rest at the task's starts
+// (method.md section 6). `leader` (leader-follower only, may be empty: then the leader's motion
+// is generated from its fixed frames) holds the leader's T states. InvalidArgument for a mode
+// the model cannot do (coordinated without a relative-motion model) or a leader of the wrong
+// length or a motion farther than kMaxPlausiblePosition from the origin; NonFinite for one that
+// left the floating-point range (both from an absurd task or leader: never an output); the
+// failing libbirp call's status otherwise.
+template <int D>
+[[nodiscard]] Status generate_motion(const OfflineModel<D>& model, const OfflineTask<D>& task,
+                                     const GenerationOptions& options,
+                                     const std::vector<Vec<double, 2 * D>>& leader,
+                                     GeneratedMotion<D>& out) {
+  if (const Status s = detail::generate_states<D>(model, task, options, leader, out); !is_ok(s)) {
+    return s;
+  }
+  for (const detail::States<D>& states : out.states) {
+    for (const Vec<double, 2 * D>& x : states) {
+      if (!x.allFinite()) return Status::NonFinite;
+      if (x.template head<D>().cwiseAbs().maxCoeff() > kMaxPlausiblePosition) {
+        return Status::InvalidArgument;
+      }
+    }
+  }
+  return Status::Ok;
 }
 
 extern template Status generate_motion<2>(const OfflineModel<2>&, const OfflineTask<2>&,

@@ -147,6 +147,17 @@ TEST(Cli, PouringLeaderFollowerPipeline) {
            "generate pour.birp --task pour.task.json --mode leader-follower --leader left "
            "--leader-trajectory leader.csv -o follow.csv");
   ASSERT_EQ(r.status, 0) << r.err;
+  // A leader out of any range: an error, not a motion of infinities written with exit 0.
+  {
+    std::ofstream huge(dir / "huge.csv");
+    huge << "time,x,y,z,qx,qy,qz,qw\n0,1e300,0,1,0,0,0,1\n1,-1e300,0,1,0,0,0,1\n";
+  }
+  r = birp(dir,
+           "generate pour.birp --task pour.task.json --mode leader-follower --leader left "
+           "--leader-trajectory huge.csv -o huge_follow.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("within 1000 of the origin"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "huge_follow.csv"));
   r = birp(dir, "generate pour.birp --task pour.task.json --mode coordinated -o x.csv");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("does the model support this mode"), std::string::npos) << r.err;
