@@ -1,14 +1,14 @@
-#include <fstream>
 #include <offline/csv_table.hpp>
 #include <offline/text_fields.hpp>
+#include <offline/whole_file.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace birp::offline {
 
 Table read_csv_table(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path.string());
+  std::istringstream in(read_whole_file(path));
   const std::string source = path.string();
   Table table;
   std::string line;

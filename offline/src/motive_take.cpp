@@ -1,9 +1,10 @@
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <offline/motive_take.hpp>
 #include <offline/text_fields.hpp>
+#include <offline/whole_file.hpp>
+#include <sstream>
 #include <stdexcept>
 
 namespace birp::offline {
@@ -31,8 +32,7 @@ double metres_per(const std::string& units, const std::string& where) {
 
 MotiveTake read_motive_take(const std::filesystem::path& path,
                             const std::vector<std::string>& bodies) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path.string());
+  std::istringstream in(read_whole_file(path));
   MotiveTake take;
   take.source = path.string();
   std::vector<std::string> lines;

@@ -1,6 +1,6 @@
-#include <fstream>
 #include <offline/atomic_file.hpp>
 #include <offline/task.hpp>
+#include <offline/whole_file.hpp>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -89,12 +89,11 @@ Task mean_task(const DemonstrationSet& set, const std::vector<ObjectSpec>& objec
 }
 
 Task read_task(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path.string());
+  const std::string text = read_whole_file(path);
   const std::string source = path.string();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(source + ": " + e.what());
   }

@@ -86,6 +86,17 @@ TEST(Cli, BadCommandLinesExitWithTwoAndSayWhy) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("'nan,0' is not 2 comma-separated numbers"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "p.svg"));
+  // A directory or a device where a file belongs: a message, not an exception's name.
+  const std::string folder = dir.path().string();
+  const std::vector<std::pair<std::string, std::string>> not_files{
+      {"inspect " + folder, folder + " is a directory, not a file"},
+      {"inspect /dev/zero", "/dev/zero is not a regular file"},
+      {"import motive " + folder + " --left L --right R -o y.csv", " is a directory, not a file"}};
+  for (const auto& [args, message] : not_files) {
+    r = birp(dir, args);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+  }
   r = birp(dir, "fit missing.csv -o m.birp");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("cannot open missing.csv"), std::string::npos) << r.err;
