@@ -68,6 +68,12 @@ struct LoopRig {
     sim.poll(g_now);
   }
 
+  // Started on the default leader set and brought up until it controls (no leader yet).
+  [[nodiscard]] bool start_controlling() {
+    return is_ok(loop.start(config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, log, g_now)) &&
+           run_until(LoopState::Controlling, 2000, false);
+  }
+
   bool run_until(LoopState state, int max_cycles, bool with_leader) {
     for (int i = 0; i < max_cycles && loop.state() != state; ++i)
       cycle(with_leader);
@@ -129,6 +135,9 @@ TEST(RobotLoop, ADriveFaultIsReportedAndTheArmLeftInOrder) {
   EXPECT_EQ(rig->loop.arm().fault().joint, 3);
   EXPECT_EQ(rig->loop.arm().phase(), ArmPhase::Off);
   EXPECT_GT(rig->loop.statistics().samples(), 0U);  // it was controlling when the drive failed
+  const RunAssessment failed = assess_run(rig->loop, StopCause::None);
+  EXPECT_EQ(failed.outcome, RunOutcome::Failed);
+  EXPECT_STREQ(failed.reason, to_string(LoopFailure::DriveFault));
 }
 
 TEST(RobotLoop, TheLogStopsAtItsCapacityAndCountsTheRest) {
@@ -152,10 +161,7 @@ TEST(RobotLoop, RefusesALeaderBaseThatIsNotAFourIdentifierBlock) {
 // Success is a finished motion, whatever stopped the run; without one the outcome says why.
 TEST(RobotLoop, ARunWithoutItsLeaderIsNotFinished) {
   auto rig = std::make_unique<LoopRig>();
-  ASSERT_EQ(
-      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
-      drivers::Status::Ok);
-  ASSERT_TRUE(rig->run_until(LoopState::Controlling, 2000, false));
+  ASSERT_TRUE(rig->start_controlling());
   for (int k = 0; k < 100; ++k)
     rig->cycle(false);
   rig->loop.request_shutdown();
@@ -168,10 +174,7 @@ TEST(RobotLoop, ARunWithoutItsLeaderIsNotFinished) {
 
 TEST(RobotLoop, ARunEndingOnAStaleLeaderOrStoppedEarlyIsNotFinishedAFinishedOneIs) {
   auto rig = std::make_unique<LoopRig>();
-  ASSERT_EQ(
-      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
-      drivers::Status::Ok);
-  ASSERT_TRUE(rig->run_until(LoopState::Controlling, 2000, false));
+  ASSERT_TRUE(rig->start_controlling());
   for (int k = 0; k < 100; ++k)
     rig->cycle(true);
   ASSERT_EQ(rig->loop.statistics().last_status(), CycleStatus::Tracking);
@@ -195,19 +198,6 @@ TEST(RobotLoop, ARunEndingOnAStaleLeaderOrStoppedEarlyIsNotFinishedAFinishedOneI
     rig->cycle(false);
   EXPECT_EQ(assess_run(rig->loop, StopCause::Signal).outcome, RunOutcome::Finished);
   EXPECT_EQ(assess_run(rig->loop, StopCause::BringUpTimeout).outcome, RunOutcome::Failed);
-}
-
-TEST(RobotLoop, AFaultedRunFailed) {
-  drivers::SimulatedArmConfig sim = LoopRig::arm_at_ready();
-  sim.faults[3] = {drivers::InjectedFault::Emergency, 300};
-  auto rig = std::make_unique<LoopRig>(sim);
-  ASSERT_EQ(
-      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
-      drivers::Status::Ok);
-  ASSERT_TRUE(rig->run_until(LoopState::Done, 5000, true));
-  const RunAssessment failed = assess_run(rig->loop, StopCause::None);
-  EXPECT_EQ(failed.outcome, RunOutcome::Failed);
-  EXPECT_STREQ(failed.reason, to_string(LoopFailure::DriveFault));
 }
 
 TEST(LoopStatistics, MedianAndMaximumOfComputeTimes) {
