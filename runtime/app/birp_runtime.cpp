@@ -217,12 +217,12 @@ void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t
   const drivers::LeaderPoseCounters& lc = loop.leader().counters();
   std::printf(
       "\nsummary: leader on %s: %llu frames, %llu poses, %llu malformed, %llu missed in %llu "
-      "gaps, %llu late or duplicate, %llu incomplete\n",
+      "gaps, %llu late or duplicate, %llu incomplete, %llu resyncs\n",
       o.leader_bus.c_str(), static_cast<unsigned long long>(lc.frames),
       static_cast<unsigned long long>(lc.poses), static_cast<unsigned long long>(lc.malformed),
       static_cast<unsigned long long>(lc.missed), static_cast<unsigned long long>(lc.gaps),
       static_cast<unsigned long long>(lc.late_or_duplicate),
-      static_cast<unsigned long long>(lc.incomplete));
+      static_cast<unsigned long long>(lc.incomplete), static_cast<unsigned long long>(lc.resyncs));
   const drivers::ArmCounters& ac = loop.arm().counters();
   std::printf("summary: arm %s; %llu frames read, %llu foreign, %llu malformed, %llu not sent\n",
               to_string(loop.arm().phase()), static_cast<unsigned long long>(ac.frames),

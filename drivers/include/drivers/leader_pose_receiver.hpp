@@ -26,8 +26,9 @@ struct LeaderPoseCounters {
   std::uint64_t malformed = 0;
   std::uint64_t missed = 0;             // sequence numbers skipped (sum of gap sizes)
   std::uint64_t gaps = 0;               // gap events
-  std::uint64_t late_or_duplicate = 0;  // poses not newer than the latest: dropped
+  std::uint64_t late_or_duplicate = 0;  // poses not ahead of the latest: dropped
   std::uint64_t incomplete = 0;  // classic poses abandoned for another sequence before complete
+  std::uint64_t resyncs = 0;     // poses taken whatever their sequence, after a stale silence
 };
 
 // Assembles leader poses from either format, keeps the latest two, and tells a gap in the
@@ -46,8 +47,7 @@ class LeaderPoseReceiver {
   [[nodiscard]] const LeaderPoseCounters& counters() const { return counters_; }
 
  private:
-  void take(const LeaderPoseMessage& message, std::uint32_t sequence_modulus_bits,
-            std::int64_t now_ns);
+  void take(const LeaderPoseMessage& message, std::uint32_t sequence_bits, std::int64_t now_ns);
 
   LeaderPoseReceiverConfig config_;
   LeaderPoseSample latest_;

@@ -90,6 +90,22 @@ TEST(LeaderPoseReceiver, AStepOfHalfTheRangeIsAGapOneMoreIsLate) {
   }
 }
 
+// A leader restarted after a silence counts from 0 again: taken, not dropped as late until its
+// counter passes the old one. Within the stale time the same step is a late pose.
+TEST(LeaderPoseReceiver, AfterAStaleSilenceTheNextPoseIsTakenWhateverItsSequence) {
+  LeaderPoseReceiver receiver({kLeaderPoseDefaultBaseId, 50 * kMs});
+  send_fd(receiver, 5000, 100 * kMs);
+  send_fd(receiver, 0, 140 * kMs);
+  EXPECT_EQ(receiver.counters().late_or_duplicate, 1U);
+  EXPECT_EQ(receiver.counters().poses, 1U);
+  send_fd(receiver, 0, 151 * kMs);
+  send_fd(receiver, 1, 161 * kMs);
+  EXPECT_EQ(receiver.counters().resyncs, 1U);
+  EXPECT_EQ(receiver.counters().poses, 3U);
+  EXPECT_EQ(receiver.counters().gaps, 0U);
+  EXPECT_EQ(receiver.latest().sequence, 1U);
+}
+
 TEST(LeaderPoseReceiver, AStreamThatStopsGoesStale) {
   LeaderPoseReceiver receiver({kLeaderPoseDefaultBaseId, 50 * kMs});
   send_fd(receiver, 1, 100 * kMs);
