@@ -162,9 +162,7 @@ int fit_command(std::span<char* const> arguments) {
   if (!args.given("--output")) throw UsageError("--output is required");
   const std::string output = args.value("--output");
   const std::string task_out =
-      args.given("--task-out")
-          ? args.value("--task-out")
-          : std::filesystem::path(output).replace_extension(".task.json").string();
+      args.given("--task-out") ? args.value("--task-out") : model_task_path(output).string();
   require_distinct_outputs({{"DEMOS", args.positionals()[0]}},
                            {{"--output", output}, {"--task-out", task_out}});
   const offline::FitOptions options = fit_options(args);

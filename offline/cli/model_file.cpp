@@ -8,6 +8,10 @@
 
 namespace birp::cli {
 
+std::filesystem::path model_task_path(const std::filesystem::path& model) {
+  return std::filesystem::path(model).replace_extension(".task.json");
+}
+
 ModelFile read_model_file(const std::filesystem::path& path) {
   const std::string bytes = offline::read_whole_file(path);
   ModelFile file;

@@ -18,6 +18,9 @@ struct ModelFile {
 };
 [[nodiscard]] ModelFile read_model_file(const std::filesystem::path& path);
 
+// Where `birp fit` writes a model's task file unless told otherwise: MODEL.task.json.
+[[nodiscard]] std::filesystem::path model_task_path(const std::filesystem::path& model);
+
 // "checksum (BadChecksum) at byte 2084" style text of a refused blob.
 [[nodiscard]] std::string describe(const BlobReport& report);
 

@@ -60,9 +60,12 @@ int plot_command(std::span<char* const> arguments) {
       0, 0);
   if (!args.parse(arguments)) return 0;
   if (!args.given("--output")) throw UsageError("--output is required");
-  require_distinct_outputs(
-      given_paths(args, {"--demos", "--model", "--task", "--motion", "--baseline"}),
-      given_paths(args, {"--output"}));
+  std::vector<NamedPath> inputs =
+      given_paths(args, {"--demos", "--model", "--task", "--motion", "--baseline"});
+  if (args.given("--model") && !args.given("--task")) {
+    inputs.push_back({"--task (default)", model_task_path(args.value("--model"))});
+  }
+  require_distinct_outputs(inputs, given_paths(args, {"--output"}));
   if (!args.given("--demos") && !args.given("--motion")) {
     throw UsageError("nothing to draw: give --demos and/or --motion");
   }
@@ -77,9 +80,9 @@ int plot_command(std::span<char* const> arguments) {
     figure.panels.push_back(offline::demonstrations_panel(demos, "demonstrations"));
     if (args.given("--model")) {
       const std::string source = args.value("--model");
-      std::filesystem::path task_path =
-          args.given("--task") ? std::filesystem::path(args.value("--task"))
-                               : std::filesystem::path(source).replace_extension(".task.json");
+      const std::filesystem::path task_path = args.given("--task")
+                                                  ? std::filesystem::path(args.value("--task"))
+                                                  : model_task_path(source);
       std::vector<offline::ObjectSpec> objects;
       if (std::filesystem::exists(task_path)) objects = object_specs(offline::read_task(task_path));
       const ModelFile file = read_model_file(source);

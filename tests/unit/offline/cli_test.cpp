@@ -206,6 +206,8 @@ TEST(Cli, NoOutputOverwritesAnInputOrAnotherOutput) {
       {"generate pour.birp --task pour.task.json -o sub/m.csv --leader-csv sub/../sub/m.csv",
        "--leader-csv and --output are the same file"},
       {"plot --demos pour.csv -o pour.csv", "--output pour.csv is the input --demos"},
+      {"plot --demos pour.csv --model pour.birp -o pour.task.json",
+       "--output pour.task.json is the input --task (default)"},
   };
   for (const Case& c : cases) {
     const CliRun r = birp(dir, c.args);
