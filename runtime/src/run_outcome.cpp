@@ -9,6 +9,9 @@ RunAssessment assess_run(const RobotLoop& loop, StopCause cause) {
   }
   const LoopStatistics& statistics = loop.statistics();
   if (statistics.count(CycleStatus::Finished) > 0) return {RunOutcome::Finished, ""};
+  if (statistics.samples() == 0 && cause == StopCause::Signal) {
+    return {RunOutcome::NotFinished, "a signal stopped it before the arm was under control"};
+  }
   if (loop.leader().counters().poses == 0) {
     return {RunOutcome::NotFinished, "no pose ever arrived from the leader"};
   }

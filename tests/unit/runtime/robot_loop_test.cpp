@@ -170,6 +170,14 @@ TEST(RobotLoop, ARunWithoutItsLeaderIsNotFinished) {
   const RunAssessment silent = assess_run(rig->loop, StopCause::Duration);
   EXPECT_EQ(silent.outcome, RunOutcome::NotFinished);
   EXPECT_STREQ(silent.reason, "no pose ever arrived from the leader");
+  // Stopped before the controller ever ran: the bring-up, not the leader, is what it says.
+  auto early = std::make_unique<LoopRig>();
+  ASSERT_EQ(early->loop.start(early->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId,
+                              early->log, g_now),
+            drivers::Status::Ok);
+  early->cycle(false);
+  EXPECT_STREQ(assess_run(early->loop, StopCause::Signal).reason,
+               "a signal stopped it before the arm was under control");
 }
 
 TEST(RobotLoop, ARunEndingOnAStaleLeaderOrStoppedEarlyIsNotFinishedAFinishedOneIs) {
