@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -36,14 +37,16 @@ bool read_bounded_file(const char* path, std::size_t max_bytes, std::string& byt
   const Descriptor file{::open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK)};
   struct stat status {};
   if (file.fd < 0 || ::fstat(file.fd, &status) != 0) {
-    error = "cannot open " + name + ": " + std::strerror(errno);
+    const int cause = errno;  // before the strings below allocate
+    error = "cannot open " + name + ": " + std::strerror(cause);
     return false;
   }
   if (!S_ISREG(status.st_mode)) {
     error = name + " is " + kind_of(status.st_mode) + ", not a file";
     return false;
   }
-  if (static_cast<std::size_t>(status.st_size) > max_bytes) {
+  // Compared in the widest type: st_size is 64 bits on 32-bit ARM too, size_t is not.
+  if (static_cast<std::uintmax_t>(status.st_size) > max_bytes) {
     error = name + " is larger than " + std::to_string(max_bytes) + " bytes";
     return false;
   }
@@ -57,7 +60,8 @@ bool read_bounded_file(const char* path, std::size_t max_bytes, std::string& byt
     const ssize_t got = ::read(file.fd, read.data() + have, read.size() - have);
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) {
-      error = "cannot read " + name + ": " + std::strerror(errno);
+      const int cause = errno;
+      error = "cannot read " + name + ": " + std::strerror(cause);
       return false;
     }
     if (got == 0) break;
