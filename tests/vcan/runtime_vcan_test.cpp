@@ -12,6 +12,7 @@
 #include <runtime/curi_controller.hpp>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include <birp/inverse_kinematics.hpp>
@@ -405,7 +406,9 @@ TEST_F(RuntimeOnVcan, ARunEndingOnAStaleLeaderIsNotFinished) {
       cut << line << "\n";
   }
   start_bus();
-  start_runtime({"--duration", "6"});
+  // Long enough that a slow start of birp-leader under emulation still leaves it 1 s of poses
+  // and the runtime a stale stretch after them.
+  start_runtime({"--duration", "15"});
   start_leader(LeaderFormat::Classic, short_leader);
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 3) << whole_file(out_);
   (void)stop_and_check_bus();
@@ -454,13 +457,14 @@ TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZer
 // interface that cannot carry FD frames (a second vcan with the classic MTU), a directory or a
 // never-ending device as the model.
 TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
-  const std::string classic_interface = "birpclassic0";
+  // Named after this process (two runs at once in host mode must not share it), removed after.
+  const std::string classic_interface = "birpc" + std::to_string(getpid());
   const std::string link = "ip link set dev " + classic_interface;
-  ASSERT_EQ(run("(ip link show dev " + classic_interface + " > /dev/null 2>&1 || ip link add dev " +
-                classic_interface + " type vcan) && " + link + " down && " + link + " mtu 16 && " +
+  ASSERT_EQ(run("ip link add dev " + classic_interface + " type vcan && " + link + " mtu 16 && " +
                 link + " up"),
             0)
-      << "cannot make the classic vcan interface (root in the VM is needed)";
+      << "cannot make the classic vcan interface " << classic_interface
+      << " (needs root: in the VM, or on a host with vcan)";
   std::string blob = whole_file(std::string(BIRP_VCAN_SOURCE_DIR) + "/../golden/model_v1_d3.birp");
   ASSERT_GT(blob.size(), 100U);
   const std::string good = path("golden.birp");
@@ -500,6 +504,7 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
       EXPECT_TRUE(testing::is_marker_line(line)) << "a frame was sent: " << line;
     EXPECT_GT(lines, 0U);
   }
+  EXPECT_EQ(run("ip link delete dev " + classic_interface), 0);
 }
 
 }  // namespace
