@@ -1,3 +1,4 @@
+#include <bit>
 #include <cmath>
 #include <drivers/leader_pose.hpp>
 #include <limits>
@@ -126,6 +127,29 @@ TEST(LeaderPose, TheClassicVectorPartMayExceedUnitLengthByTheQuantisationOnly) {
   EXPECT_EQ(part.orientation[3], 0.0);
   EXPECT_EQ(decode_leader_fragment(orientation_frame(32767, 314), 0x680, part), Status::Malformed);
   EXPECT_EQ(decode_leader_fragment(orientation_frame(-32767, -313), 0x680, part), Status::Ok);
+}
+
+// The FD frame's quaternion: a norm within 1e-3 of 1 is accepted (and normalised), beyond is
+// refused (docs/leader-pose-protocol.md). 1e-4 from the edge on each side, far above float
+// rounding (6e-8).
+TEST(LeaderPose, TheFdQuaternionNormToleranceIsOneThousandth) {
+  CanFrame fd;
+  ASSERT_EQ(encode_leader_pose(sample_message(), 0x680, fd), Status::Ok);
+  const auto with_w = [&](float w) {
+    CanFrame frame = fd;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const std::uint32_t bits = std::bit_cast<std::uint32_t>(i == 3 ? w : 0.0F);
+      for (std::size_t b = 0; b < 4; ++b)
+        frame.data[28 + 4 * i + b] = static_cast<std::uint8_t>((bits >> (8 * b)) & 0xFF);
+    }
+    return frame;
+  };
+  LeaderPoseMessage message;
+  ASSERT_EQ(decode_leader_pose_fd(with_w(1.0009F), 0x680, message), Status::Ok);
+  EXPECT_NEAR(message.pose.orientation[3], 1.0, 1e-15);
+  EXPECT_EQ(decode_leader_pose_fd(with_w(0.9991F), 0x680, message), Status::Ok);
+  EXPECT_EQ(decode_leader_pose_fd(with_w(1.0011F), 0x680, message), Status::Malformed);
+  EXPECT_EQ(decode_leader_pose_fd(with_w(0.9989F), 0x680, message), Status::Malformed);
 }
 
 TEST(LeaderPose, DecoderRejectsMalformedFrames) {
