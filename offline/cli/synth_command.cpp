@@ -23,6 +23,10 @@ int synth_command(std::span<char* const> arguments) {
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed"));
   offline::DemonstrationSet set;
   if (kind == "bezier2d" || kind == "bezier3d") {
+    // The paper's fixed set: an option that could not change it must not look as if it did.
+    for (const char* option : {"--demos", "--seed"}) {
+      if (args.given(option)) throw UsageError(std::string(option) + " is for pouring and box");
+    }
     set = offline::bezier_demonstrations(kind == "bezier2d" ? 2 : 3);
   } else if (kind == "pouring") {
     set = offline::pouring_demonstrations(args.integer("--demos"), seed);

@@ -70,6 +70,10 @@ TEST(Cli, BadCommandLinesExitWithTwoAndSayWhy) {
   r = birp(dir, "synth bezier2d -o d.csv --demos");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--demos needs a value"), std::string::npos) << r.err;
+  r = birp(dir, "synth bezier2d -o d.csv --demos 3");  // the paper's set is fixed
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--demos is for pouring and box"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "d.csv"));
   // Settings the blob could not hold are refused before the demonstrations are even read.
   for (const std::string bad : {"--control-cost 0", "--samples 1", "--tolerance -1",
                                 "--min-precision 10 --max-precision 1", "--sigma-ctrl -2"}) {
