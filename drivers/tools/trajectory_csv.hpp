@@ -15,7 +15,8 @@ struct TrajectorySample {
   LeaderPose pose;
 };
 
-// A trajectory file's bound: 64 MiB, over an hour of 100 Hz samples written at full precision.
+// A trajectory file's bound: 64 MiB, about an hour of 100 Hz samples at full precision (8 numbers
+// of up to 17 digits: some 160 bytes a line).
 inline constexpr std::size_t kMaxTrajectoryBytes = std::size_t{64} << 20U;
 
 // False with a message naming the line for a missing file, a wrong header, a bad number, a

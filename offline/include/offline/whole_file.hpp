@@ -6,8 +6,8 @@
 
 namespace birp::offline {
 
-// Every file birp reads is read whole through read_whole_file, and none may be larger: a take of
-// hours at 240 Hz is a few hundred MB.
+// Every file birp reads is read whole through read_whole_file, and none may be larger: the real
+// Motive take (3 rigid bodies, 120 Hz) is 955 KB for 7.5 s, about 460 MB an hour.
 inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{2} << 30U;
 
 // The bytes of a regular file of at most kMaxInputFileBytes; throws std::runtime_error naming it
