@@ -13,20 +13,25 @@ namespace birp::drivers::tools {
 bool read_trajectory_csv(const char* path, std::vector<TrajectorySample>& samples,
                          std::string& error) {
   std::string text;
-  if (!read_bounded_file(path, kMaxTrajectoryBytes, text, error)) return false;
-  std::istringstream file(std::move(text));
+  return read_bounded_file(path, kMaxTrajectoryBytes, text, error) &&
+         parse_trajectory_csv(text, path, samples, error);
+}
+
+bool parse_trajectory_csv(std::string_view text, const std::string& source,
+                          std::vector<TrajectorySample>& samples, std::string& error) {
+  std::istringstream file{std::string(text)};
   std::string line;
   std::getline(file, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != "time,x,y,z,qx,qy,qz,qw") {
-    error = std::string(path) + ":1: the header must be time,x,y,z,qx,qy,qz,qw";
+    error = source + ":1: the header must be time,x,y,z,qx,qy,qz,qw";
     return false;
   }
   std::vector<TrajectorySample> read;
   for (int number = 2; std::getline(file, line); ++number) {
     if (line.empty() || line == "\r") continue;
     std::array<double, 8> v{};
-    const std::string where = std::string(path) + ":" + std::to_string(number) + ": ";
+    const std::string where = source + ":" + std::to_string(number) + ": ";
     if (!parse_csv_numbers(line, v)) {
       error = where + "expected 8 numbers";
       return false;
@@ -44,7 +49,7 @@ bool read_trajectory_csv(const char* path, std::vector<TrajectorySample>& sample
         {v[0], {{v[1], v[2], v[3]}, {v[4] / norm, v[5] / norm, v[6] / norm, v[7] / norm}}});
   }
   if (read.empty()) {
-    error = std::string(path) + ": no samples";
+    error = source + ": no samples";
     return false;
   }
   samples = std::move(read);

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <drivers/leader_pose.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace birp::drivers::tools {
@@ -24,6 +25,9 @@ inline constexpr std::size_t kMaxTrajectoryBytes = std::size_t{64} << 20U;
 // what is not a regular file of at most kMaxTrajectoryBytes.
 [[nodiscard]] bool read_trajectory_csv(const char* path, std::vector<TrajectorySample>& samples,
                                        std::string& error);
+// The same from the file's text; `source` names it in messages.
+[[nodiscard]] bool parse_trajectory_csv(std::string_view text, const std::string& source,
+                                        std::vector<TrajectorySample>& samples, std::string& error);
 
 // The pose at time t (clamped to the file's span): positions linear, orientations normalised
 // linear interpolation along the shorter arc.

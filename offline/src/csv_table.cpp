@@ -8,8 +8,11 @@
 namespace birp::offline {
 
 Table read_csv_table(const std::filesystem::path& path) {
-  std::istringstream in(read_whole_file(path));
-  const std::string source = path.string();
+  return parse_csv_table(read_whole_file(path), path.string());
+}
+
+Table parse_csv_table(std::string_view bytes, const std::string& source) {
+  std::istringstream in{std::string(bytes)};
   Table table;
   std::string line;
   std::size_t line_number = 0;

@@ -32,9 +32,14 @@ double metres_per(const std::string& units, const std::string& where) {
 
 MotiveTake read_motive_take(const std::filesystem::path& path,
                             const std::vector<std::string>& bodies) {
-  std::istringstream in(read_whole_file(path));
+  return parse_motive_take(read_whole_file(path), path.string(), bodies);
+}
+
+MotiveTake parse_motive_take(std::string_view bytes, const std::string& source,
+                             const std::vector<std::string>& bodies) {
+  std::istringstream in{std::string(bytes)};
   MotiveTake take;
-  take.source = path.string();
+  take.source = source;
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);)
     lines.push_back(std::move(line));

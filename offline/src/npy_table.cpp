@@ -202,8 +202,10 @@ void put_le(std::ostream& out, std::uint64_t bits, std::size_t bytes) {
 }  // namespace
 
 Table read_npy_table(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  const std::string bytes = read_whole_file(path);
+  return parse_npy_table(read_whole_file(path), path.string());
+}
+
+Table parse_npy_table(std::string_view bytes, const std::string& source) {
   if (bytes.size() < 10 || bytes.compare(0, kMagic.size(), kMagic) != 0) {
     throw std::invalid_argument(source + ": not an NPY file (bad magic)");
   }
@@ -227,8 +229,7 @@ Table read_npy_table(const std::filesystem::path& path) {
   if (header_start + header_length > bytes.size()) {
     throw std::invalid_argument(source + ": truncated NPY header");
   }
-  const Literal header =
-      LiteralParser(std::string_view(bytes).substr(header_start, header_length), source).parse();
+  const Literal header = LiteralParser(bytes.substr(header_start, header_length), source).parse();
   const auto* dict = std::get_if<Literal::Dict>(&header.value);
   if (dict == nullptr) throw std::invalid_argument(source + ": NPY header is not a dict");
   const Literal& fortran = entry(*dict, "fortran_order", source);

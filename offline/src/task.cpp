@@ -89,8 +89,10 @@ Task mean_task(const DemonstrationSet& set, const std::vector<ObjectSpec>& objec
 }
 
 Task read_task(const std::filesystem::path& path) {
-  const std::string text = read_whole_file(path);
-  const std::string source = path.string();
+  return parse_task(read_whole_file(path), path.string());
+}
+
+Task parse_task(std::string_view text, const std::string& source) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);

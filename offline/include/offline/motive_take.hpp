@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,5 +36,8 @@ struct MotiveTake {
 // time going backwards or disagreeing with the frame rate.
 [[nodiscard]] MotiveTake read_motive_take(const std::filesystem::path& path,
                                           const std::vector<std::string>& bodies);
+// The same from the file's bytes; `source` names them in messages.
+[[nodiscard]] MotiveTake parse_motive_take(std::string_view bytes, const std::string& source,
+                                           const std::vector<std::string>& bodies);
 
 }  // namespace birp::offline

@@ -6,6 +6,7 @@
 #include <offline/model_capacity.hpp>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -45,6 +46,8 @@ struct Task {
 // JSON task files; reading throws std::invalid_argument naming the file and field, writing is
 // atomic.
 [[nodiscard]] Task read_task(const std::filesystem::path& path);
+// The same from the file's text; `source` names it in messages.
+[[nodiscard]] Task parse_task(std::string_view text, const std::string& source);
 void write_task(const Task& task, const std::filesystem::path& path);
 
 // As libbirp's task parameters: frames at the positions, rotated by the objects' orientations
