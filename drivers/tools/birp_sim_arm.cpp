@@ -6,11 +6,10 @@
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/simulated_arm.hpp>
 #include <drivers/system_integer.hpp>
-#include <sstream>
 #include <string>
 #include <string_view>
 
-#include "bounded_file.hpp"
+#include "joint_limits_csv.hpp"
 #include "tool_support.hpp"
 
 namespace {
@@ -36,42 +35,6 @@ CAN interface, until SIGINT/SIGTERM or --duration. Encoder scaling: CURI's defau
   --duration SECONDS   stop after this long
   --help
 )";
-
-// A few lines per joint: anything near this bound is not a limits file.
-constexpr std::size_t kMaxLimitsBytes = 64 * 1024;
-
-bool read_limits(const char* path, SimulatedArmConfig& config) {
-  std::string text;
-  std::string error;
-  if (!tools::read_bounded_file(path, kMaxLimitsBytes, text, error)) {
-    std::fprintf(stderr, "error: %s\n", error.c_str());
-    return false;
-  }
-  std::istringstream file(std::move(text));
-  std::string line;
-  std::size_t joint = 0;
-  for (int number = 1; std::getline(file, line); ++number) {
-    if (line.empty() || line.rfind("min", 0) == 0) continue;  // blank lines, the header
-    std::array<double, 4> v{};
-    const bool four = tools::parse_csv_numbers(line, v);
-    const bool three = !four && tools::parse_csv_numbers(line, std::span(v).first(3));
-    if ((!four && !three) || joint == kMaxJoints) {
-      std::fprintf(stderr, "error: %s:%d: expected min,max,max_velocity[,initial]\n", path, number);
-      return false;
-    }
-    SimulatedJoint& j = config.joints[joint++];
-    j.min_position = v[0];
-    j.max_position = v[1];
-    j.max_velocity = v[2];
-    j.initial_position = four ? v[3] : 0.5 * (v[0] + v[1]);
-  }
-  if (joint != config.joint_count) {
-    std::fprintf(stderr, "error: %s has %zu joints, expected %zu\n", path, joint,
-                 config.joint_count);
-    return false;
-  }
-  return true;
-}
 
 bool parse_fault(std::string_view spec, const SimulatedArmConfig& config,
                  std::array<FaultInjection, kMaxJoints>& faults) {
@@ -151,7 +114,10 @@ int main(int argc, char** argv) {
   const ArmConfig curi = curi_arm_config();
   for (std::size_t j = 0; j < kMaxJoints; ++j)
     config.joints[j].scaling = curi.joints[0].scaling;
-  if (limits != nullptr && !read_limits(limits, config)) return 2;
+  if (std::string error; limits != nullptr && !tools::read_joint_limits(limits, config, error)) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
+    return 2;
+  }
   for (std::size_t f = 0; f < fault_count; ++f) {
     if (!parse_fault(fault_specs[f], config, config.faults)) {
       std::fprintf(stderr, "error: bad --fault %.*s\n", static_cast<int>(fault_specs[f].size()),
