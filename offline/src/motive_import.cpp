@@ -167,13 +167,22 @@ std::vector<TimeRange> find_motion_segments(const Demonstration& take, const Res
     if (t(end) - t(i) >= rule.min_rest) rests.push_back({t(i), t(end)});
     i = end + 1;
   }
+  // The margin reaches at most halfway into a rest, so neighbouring segments never overlap.
+  const auto reach = [&](const TimeRange& pause) {
+    return std::min(rule.margin, (pause.end - pause.begin) / 2);
+  };
   std::vector<TimeRange> segments;
   double begin = t(0);
+  double before = rule.margin;
   for (std::size_t r = 0; r <= rests.size(); ++r) {
     const double end = r < rests.size() ? rests[r].begin : t(n - 1);
-    TimeRange s{std::max(t(0), begin - rule.margin), std::min(t(n - 1), end + rule.margin)};
+    const double after = r < rests.size() ? reach(rests[r]) : rule.margin;
+    TimeRange s{std::max(t(0), begin - before), std::min(t(n - 1), end + after)};
     if (s.end - s.begin >= rule.min_length && end > begin) segments.push_back(s);
-    if (r < rests.size()) begin = rests[r].end;
+    if (r < rests.size()) {
+      begin = rests[r].end;
+      before = after;
+    }
   }
   return segments;
 }

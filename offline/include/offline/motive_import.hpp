@@ -43,7 +43,8 @@ struct TimeRange {
 // The automatic split into demonstrations: the demonstrator rests between them. A rest is a
 // stretch of at least min_rest seconds in which both hands move slower than rest_speed (speeds
 // smoothed over `smoothing` seconds); each motion between rests becomes one demonstration,
-// extended by `margin` into the rests around it, and kept if at least min_length long.
+// extended by `margin` into the rests around it (at most halfway, so that segments never
+// overlap), and kept if at least min_length long.
 struct RestRule {
   double rest_speed = 0.05;  // m/s
   double min_rest = 0.4;     // s

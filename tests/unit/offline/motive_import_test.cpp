@@ -69,6 +69,18 @@ TEST(MotionSegments, ShortPausesDoNotSplit) {
   EXPECT_EQ(find_motion_segments(take.demos[0], RestRule{}).size(), 1U);
 }
 
+// A margin wider than half a rest extended both neighbours into each other: segments overlapped
+// and the samples in between became part of two demonstrations.
+TEST(MotionSegments, MarginsNeverMakeSegmentsOverlap) {
+  const DemonstrationSet take = take_with_rests(3, 0.5);  // 1 s between the motions
+  RestRule rule;
+  rule.margin = 0.7;
+  const std::vector<TimeRange> segments = find_motion_segments(take.demos[0], rule);
+  ASSERT_GE(segments.size(), 3U);
+  for (std::size_t i = 1; i < segments.size(); ++i)
+    EXPECT_LE(segments[i - 1].end, segments[i].begin) << i;
+}
+
 TEST(MotionSegments, RefusesRangesOutsideTheTake) {
   const DemonstrationSet take = take_with_rests(1, 0.5);
   EXPECT_THROW((void)split_demonstrations(take, {{2.0, 1.0}}), std::invalid_argument);
