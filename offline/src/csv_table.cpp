@@ -25,6 +25,7 @@ Table parse_csv_table(std::string_view bytes, const std::string& source) {
     if (table.columns.empty()) {
       for (const std::string_view f : fields)
         table.columns.emplace_back(f);
+      check_column_names(table.columns, source + ":" + std::to_string(line_number));
       continue;
     }
     if (fields.size() != table.columns.size()) {

@@ -5,6 +5,25 @@
 
 namespace birp::offline {
 
+void check_column_names(const std::vector<std::string>& columns, const std::string& source) {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const std::string& name = columns[c];
+    const std::string which = source + ": column " + std::to_string(c + 1);
+    if (name.empty()) throw std::invalid_argument(which + " has no name");
+    const bool printable = std::all_of(name.begin(), name.end(), [](char ch) {
+      return ch >= ' ' && ch <= '~' && ch != ',' && ch != '\'' && ch != '"' && ch != '\\';
+    });
+    if (!printable) {
+      throw std::invalid_argument(which + ": its name is not printable ASCII (without commas, " +
+                                  "quotes or backslashes)");
+    }
+    if (std::find(columns.begin(), columns.begin() + static_cast<std::ptrdiff_t>(c), name) !=
+        columns.begin() + static_cast<std::ptrdiff_t>(c)) {
+      throw std::invalid_argument(which + ": '" + name + "' is named twice");
+    }
+  }
+}
+
 namespace {
 
 constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};

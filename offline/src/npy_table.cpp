@@ -257,6 +257,7 @@ Table parse_npy_table(std::string_view bytes, const std::string& source) {
   Table table;
   for (const Field& f : fields)
     table.columns.push_back(f.name);
+  check_column_names(table.columns, source);
   table.values.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(fields.size()));
   const char* p = bytes.data() + data;
   for (std::size_t r = 0; r < rows; ++r) {

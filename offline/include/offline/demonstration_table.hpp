@@ -18,6 +18,11 @@ struct Table {
 };
 
 [[nodiscard]] Table to_table(const DemonstrationSet& set);
+// Both readers' check of a header: every column named once, in printable ASCII without commas,
+// quotes or backslashes (an empty, invisible or repeated name cannot be a column of the format,
+// and would not survive being written out as CSV or NPY). Throws std::invalid_argument with
+// `source` and the column.
+void check_column_names(const std::vector<std::string>& columns, const std::string& source);
 
 // Throws std::invalid_argument with `source` and the column or row at fault.
 [[nodiscard]] DemonstrationSet from_table(const Table& table, const std::string& source);

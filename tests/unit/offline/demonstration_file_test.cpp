@@ -103,6 +103,13 @@ TEST(DemonstrationFile, RefusesMalformedFilesNamingTheFault) {
             std::string::npos);
   EXPECT_NE(error("demo,time,left_x,left_y,right_x,right_y\n0,0,1,2,3\n").find("5 fields"),
             std::string::npos);
+  // Found by the fuzzer: a column named by an invisible BOM was read, then lost when written.
+  EXPECT_NE(error("\n\t\xEF\xBB\xBF\t\n").find("bad.csv:2: column 1: its name is not printable"),
+            std::string::npos);
+  EXPECT_NE(error("demo,time,,left_y\n").find("bad.csv:1: column 3 has no name"),
+            std::string::npos);
+  EXPECT_NE(error("demo,time,left_x,left_x\n").find("column 4: 'left_x' is named twice"),
+            std::string::npos);
   write_text(dir / "plain.npy", "not numpy");
   EXPECT_THROW((void)read_demonstrations(dir / "plain.npy"), std::invalid_argument);
   EXPECT_THROW((void)read_demonstrations(dir / "demos.txt"), std::invalid_argument);

@@ -52,5 +52,15 @@ TEST(NpyTable, AShapeWhoseByteCountWrapsAroundIsRefused) {
       << error_of(dir / "wrap.npy");
 }
 
+// numpy never writes two fields of one name; a hand-made header did, and one column was lost.
+TEST(NpyTable, AFieldNamedTwiceIsRefused) {
+  const testing::TempDir dir;
+  write_npy(dir / "twice.npy",
+            "{'descr': [('time', '<f8'), ('time', '<f8')], 'fortran_order': False, "
+            "'shape': (0,), }\n",
+            "");
+  EXPECT_NE(error_of(dir / "twice.npy").find("column 2: 'time' is named twice"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace birp::offline
