@@ -155,11 +155,12 @@ Status decode_leader_pose_fd(const CanFrame& frame, std::uint32_t base_id,
   decoded.sequence = get_le<std::uint32_t>(frame.data, 4);
   decoded.timestamp_us = get_le<std::uint64_t>(frame.data, 8);
   for (std::size_t i = 0; i < 3; ++i) {
-    decoded.pose.position[i] = std::bit_cast<float>(get_le<std::uint32_t>(frame.data, 16 + 4 * i));
+    decoded.pose.position[i] =
+        static_cast<double>(std::bit_cast<float>(get_le<std::uint32_t>(frame.data, 16 + 4 * i)));
   }
   std::array<double, 4> q{};
   for (std::size_t i = 0; i < 4; ++i) {
-    q[i] = std::bit_cast<float>(get_le<std::uint32_t>(frame.data, 28 + 4 * i));
+    q[i] = static_cast<double>(std::bit_cast<float>(get_le<std::uint32_t>(frame.data, 28 + 4 * i)));
   }
   decoded.pose.orientation = q;
   if (!finite(decoded.pose) || !canonical_quaternion(q, decoded.pose.orientation)) {

@@ -1,10 +1,12 @@
-// Runs a libFuzzer-style target without libFuzzer (GCC builds): a bounded, seeded number of
+// Runs a libFuzzer-style target without libFuzzer (GCC builds): the given inputs (files, or
+// every file in a directory: the seeds and regression inputs), then a bounded, seeded number of
 // random inputs, so that a fuzz ctest is repeatable and can fail. Usage:
-//   <target> [--runs N] [--seed S] [--max-length L] [FILE...]   (files: inputs to replay first)
+//   <target> [--runs N] [--seed S] [--max-length L] [FILE|DIRECTORY...]
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -16,7 +18,7 @@ int main(int argc, char** argv) {
   unsigned long runs = 10000;
   unsigned long seed = 1;
   std::size_t max_length = 512;
-  std::vector<const char*> files;
+  std::vector<std::filesystem::path> files;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--runs") == 0 && i + 1 < argc) {
       runs = std::strtoul(argv[++i], nullptr, 10);
@@ -24,12 +26,19 @@ int main(int argc, char** argv) {
       seed = std::strtoul(argv[++i], nullptr, 10);
     } else if (std::strcmp(argv[i], "--max-length") == 0 && i + 1 < argc) {
       max_length = std::strtoul(argv[++i], nullptr, 10);
+    } else if (std::filesystem::is_directory(argv[i])) {
+      for (const auto& entry : std::filesystem::directory_iterator(argv[i]))
+        files.push_back(entry.path());
     } else {
       files.push_back(argv[i]);
     }
   }
-  for (const char* path : files) {
+  for (const std::filesystem::path& path : files) {
     std::ifstream file(path, std::ios::binary);
+    if (!file) {
+      std::fprintf(stderr, "error: cannot read %s\n", path.c_str());
+      return 2;
+    }
     const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)), {});
     LLVMFuzzerTestOneInput(bytes.data(), bytes.size());
   }
