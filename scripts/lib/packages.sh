@@ -38,5 +38,8 @@ BIRP_TEST_PACKAGES=(clang-format python3-numpy git)
 # for a host whose kernel has vcan (run-in-vcan tries it before booting the VM).
 BIRP_VCAN_PACKAGES=(can-utils python3-can qemu-system-x86 busybox-static cpio iproute2)
 
+# The fuzz stage (the fuzz preset, tests/fuzz): clang and its libFuzzer and sanitizer runtimes.
+BIRP_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
+
 # By hand only (scripts/tidy): too slow for CI.
 BIRP_TIDY_PACKAGES=(clang-tidy)
