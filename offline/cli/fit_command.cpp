@@ -81,10 +81,15 @@ offline::FitOptions fit_options(const Arguments& args) {
   require(options.em.tolerance > 0.0, "--tolerance", "> 0");
   require(options.em.max_iterations >= 1, "--max-iterations", ">= 1");
   const TrackingParameters<double>& t = options.tracking;
-  require(t.control_cost > 0.0, "--control-cost", "> 0");
-  require(t.sigma_ctrl >= 0.0, "--sigma-ctrl", ">= 0");
-  require(t.min_precision > 0.0, "--min-precision", "> 0");
-  require(t.max_precision >= t.min_precision, "--max-precision", ">= --min-precision");
+  require(t.control_cost >= blob::kMinControlCost && t.control_cost <= blob::kMaxControlCost,
+          "--control-cost", "in [1e-9, 1e6]");
+  require(t.sigma_ctrl >= 0.0 && t.sigma_ctrl <= blob::kMaxWeight, "--sigma-ctrl", "in [0, 1e6]");
+  require(t.min_precision >= blob::kMinPrecision && t.min_precision <= blob::kMaxPrecision,
+          "--min-precision", "in [1e-12, 1e12]");
+  require(t.max_precision >= t.min_precision && t.max_precision <= blob::kMaxPrecision,
+          "--max-precision", "in [--min-precision, 1e12]");
+  const double sigma_repr = args.number("--sigma-repr");
+  require(sigma_repr > 0.0 && sigma_repr <= blob::kMaxWeight, "--sigma-repr", "in (0, 1e6]");
   return options;
 }
 

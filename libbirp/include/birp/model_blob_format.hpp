@@ -18,6 +18,23 @@ inline constexpr std::uint32_t kSwappedByteOrderMark =
 inline constexpr std::uint8_t kRealSize = 4;  // binary32
 inline constexpr std::size_t kMaxObjectIndex = 15;
 
+// What the validator takes as a usable model (docs/model-blob.md, "Plausible magnitudes"): finite
+// but absurd values (an offset of 1e38, a control cost of 1e38) make no motion, or one of 1e35 m.
+// Positions and velocities are in the data's units: no task of a two-armed robot, nor the paper's
+// 2-D examples, reaches this far from its origin.
+inline constexpr double kMaxPlausiblePosition = 1e3;
+inline constexpr double kMaxSlope = 1e6;  // d mean / ds: kMaxPlausiblePosition per 1/1000 of s
+inline constexpr double kMaxVariance = kMaxPlausiblePosition * kMaxPlausiblePosition;
+inline constexpr double kMaxDuration = 3600.0;      // s
+inline constexpr double kMaxPhaseVariance = 100.0;  // s is in [0, 1]
+inline constexpr double kPhaseMeanMin = -1.0;
+inline constexpr double kPhaseMeanMax = 2.0;
+inline constexpr double kMinControlCost = 1e-9;
+inline constexpr double kMaxControlCost = 1e6;
+inline constexpr double kMaxWeight = 1e6;  // sigma_ctrl and the frames' weights (sigma_repr)
+inline constexpr double kMinPrecision = 1e-12;
+inline constexpr double kMaxPrecision = 1e12;
+
 // Header fields: byte offsets from the start of the blob.
 inline constexpr std::size_t kMagicOffset = 0;
 inline constexpr std::size_t kVersionMajorOffset = 8;

@@ -94,7 +94,8 @@ class BlobParser {
     sections_ = sections;
     out_.has_relative_model = sections == 3;
     std::uint16_t samples = 0;
-    if (!positive(blob::kDurationOffset, "duration", out_.timing.duration) ||
+    if (!within(blob::kDurationOffset, "duration (0, 3600] s", out_.timing.duration, 0.0,
+                blob::kMaxDuration, false) ||
         !positive(blob::kTimeStepOffset, "time step", out_.timing.time_step)) {
       return false;
     }
@@ -109,14 +110,16 @@ class BlobParser {
                   "time step x (samples - 1) != duration");
     }
     auto& t = out_.tracking;
-    if (!positive(blob::kControlCostOffset, "control cost", t.control_cost) ||
-        !real(blob::kSigmaCtrlOffset, "sigma_ctrl", t.sigma_ctrl) ||
-        !positive(blob::kMinPrecisionOffset, "min precision", t.min_precision) ||
-        !positive(blob::kMaxPrecisionOffset, "max precision", t.max_precision)) {
+    if (!within(blob::kControlCostOffset, "control cost [1e-9, 1e6]", t.control_cost,
+                blob::kMinControlCost, blob::kMaxControlCost) ||
+        !within(blob::kSigmaCtrlOffset, "sigma_ctrl [0, 1e6]", t.sigma_ctrl, 0.0,
+                blob::kMaxWeight) ||
+        !within(blob::kMinPrecisionOffset, "min precision [1e-12, 1e12]", t.min_precision,
+                blob::kMinPrecision, blob::kMaxPrecision) ||
+        !within(blob::kMaxPrecisionOffset, "max precision [1e-12, 1e12]", t.max_precision,
+                blob::kMinPrecision, blob::kMaxPrecision)) {
       return false;
     }
-    if (t.sigma_ctrl < S(0))
-      return fail(Status::InvalidArgument, blob::kSigmaCtrlOffset, "sigma_ctrl");
     if (t.max_precision < t.min_precision) {
       return fail(Status::InvalidArgument, blob::kMaxPrecisionOffset,
                   "max precision < min precision");
@@ -189,7 +192,10 @@ class BlobParser {
         return fail(Status::InvalidArgument, at + 1, "object index");
       model.frame[j].kind = k;
       model.frame[j].object = object;
-      if (!positive(in_.offset(), "frame weight", model.frame[j].weight)) return false;
+      if (!within(in_.offset(), "frame weight (0, 1e6]", model.frame[j].weight, 0.0,
+                  blob::kMaxWeight, false)) {
+        return false;
+      }
     }
     frame_ = -1;
     S prior_sum = S(0);
@@ -209,24 +215,34 @@ class BlobParser {
   bool component(PhaseComponent<S, D, P>& c, std::size_t frames) {
     if (!real(in_.offset(), "prior", c.prior)) return false;
     if (c.prior < S(0)) return fail(Status::InvalidArgument, in_.offset() - 4, "prior");
-    if (!real(in_.offset(), "phase mean", c.phase_mean) ||
-        !positive(in_.offset(), "phase variance", c.phase_variance)) {
+    if (!within(in_.offset(), "phase mean [-1, 2]", c.phase_mean, blob::kPhaseMeanMin,
+                blob::kPhaseMeanMax) ||
+        !within(in_.offset(), "phase variance (0, 100]", c.phase_variance, 0.0,
+                blob::kMaxPhaseVariance, false)) {
       return false;
     }
     for (std::size_t j = 0; j < frames; ++j) {
       frame_ = static_cast<int>(j);
       auto& conditional = c.in_frame[j];
       for (int i = 0; i < N; ++i) {
-        if (!real(in_.offset(), "conditional offset", conditional.offset[i])) return false;
+        if (!within(in_.offset(), "conditional offset (|x| <= 1e3)", conditional.offset[i],
+                    -blob::kMaxPlausiblePosition, blob::kMaxPlausiblePosition)) {
+          return false;
+        }
       }
       for (int i = 0; i < N; ++i) {
-        if (!real(in_.offset(), "conditional slope", conditional.slope(i, 0))) return false;
+        if (!within(in_.offset(), "conditional slope (|x| <= 1e6)", conditional.slope(i, 0),
+                    -blob::kMaxSlope, blob::kMaxSlope)) {
+          return false;
+        }
       }
       const std::size_t at = in_.offset();
       for (int r = 0; r < N; ++r) {
         for (int col = r; col < N; ++col) {
-          if (!real(in_.offset(), "conditional covariance", conditional.covariance(r, col)))
+          if (!within(in_.offset(), "conditional covariance (|x| <= 1e6)",
+                      conditional.covariance(r, col), -blob::kMaxVariance, blob::kMaxVariance)) {
             return false;
+          }
           conditional.covariance(col, r) = conditional.covariance(r, col);
         }
       }
@@ -251,6 +267,14 @@ class BlobParser {
   bool positive(std::size_t at, const char* field, S& out) {
     if (!real(at, field, out)) return false;
     return out > S(0) || fail(Status::InvalidArgument, at, field);
+  }
+
+  // A real in [lo, hi] (in (lo, hi] when !closed_below): the plausible magnitudes.
+  bool within(std::size_t at, const char* field, S& out, double lo, double hi,
+              bool closed_below = true) {
+    if (!real(at, field, out)) return false;
+    const bool above = closed_below ? out >= static_cast<S>(lo) : out > static_cast<S>(lo);
+    return (above && out <= static_cast<S>(hi)) || fail(Status::InvalidArgument, at, field);
   }
 
   std::span<const std::byte> blob_;

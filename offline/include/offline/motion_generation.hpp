@@ -9,6 +9,7 @@
 
 #include <birp/coordinated_tracking.hpp>
 #include <birp/linear_system.hpp>
+#include <birp/model_blob_format.hpp>
 
 namespace birp::offline {
 
@@ -289,8 +290,7 @@ template <int D>
 
 }  // namespace detail
 
-// No task of a two-armed robot (nor the paper's 2-D examples) reaches this far from its origin.
-inline constexpr double kMaxPlausiblePosition = 1e3;
+using blob::kMaxPlausiblePosition;
 
 // Generates both arms' motions on the model's phase grid, starting at rest at the task's starts
 // (method.md section 6). `leader` (leader-follower only, may be empty: then the leader's motion

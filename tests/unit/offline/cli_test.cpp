@@ -75,8 +75,11 @@ TEST(Cli, BadCommandLinesExitWithTwoAndSayWhy) {
   EXPECT_NE(r.err.find("--demos is for pouring and box"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "d.csv"));
   // Settings the blob could not hold are refused before the demonstrations are even read.
-  for (const std::string bad : {"--control-cost 0", "--samples 1", "--tolerance -1",
-                                "--min-precision 10 --max-precision 1", "--sigma-ctrl -2"}) {
+  // So are absurd ones, which it refuses as implausible (they made no motion, or one of 1e35 m).
+  for (const std::string bad :
+       {"--control-cost 0", "--samples 1", "--tolerance -1", "--min-precision 10 --max-precision 1",
+        "--sigma-ctrl -2", "--control-cost 1e38", "--sigma-ctrl 1e38", "--max-precision 1e38",
+        "--sigma-repr 1e38", "--sigma-repr 0"}) {
     r = birp(dir, "fit missing.csv -o m.birp " + bad);
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_NE(r.err.find(" must be "), std::string::npos) << bad << ": " << r.err;

@@ -108,7 +108,7 @@ TEST(DemonstrationFile, RefusesMalformedFilesNamingTheFault) {
             std::string::npos);
   EXPECT_NE(error("demo,time,,left_y\n").find("bad.csv:1: column 3 has no name"),
             std::string::npos);
-  EXPECT_NE(error("demo,time,left_x,left_x\n").find("column 4: 'left_x' is named twice"),
+  EXPECT_NE(error("demo,time,left_x,left_x\n").find(": column 4: 'left_x' is named twice"),
             std::string::npos);
   write_text(dir / "plain.npy", "not numpy");
   EXPECT_THROW((void)read_demonstrations(dir / "plain.npy"), std::invalid_argument);

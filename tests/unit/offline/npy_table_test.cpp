@@ -59,7 +59,8 @@ TEST(NpyTable, AFieldNamedTwiceIsRefused) {
             "{'descr': [('time', '<f8'), ('time', '<f8')], 'fortran_order': False, "
             "'shape': (0,), }\n",
             "");
-  EXPECT_NE(error_of(dir / "twice.npy").find("column 2: 'time' is named twice"), std::string::npos);
+  EXPECT_NE(error_of(dir / "twice.npy").find(": column 2: 'time' is named twice"),
+            std::string::npos);
 }
 
 }  // namespace
