@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstring>
 #include <drivers/arm_config.hpp>
+#include <drivers/cob_id.hpp>
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/simulated_arm.hpp>
 #include <drivers/system_integer.hpp>
@@ -109,6 +110,11 @@ int main(int argc, char** argv) {
   }
   if (interface == nullptr) {
     std::fprintf(stderr, "error: --interface is required\n%s", kUsage);
+    return 2;
+  }
+  if (const std::size_t last = config.first_node + config.joint_count - 1; last > kMaxNodeId) {
+    std::fprintf(stderr, "error: the drives would take node IDs %u to %zu; CANopen's end at %u\n",
+                 unsigned{config.first_node}, last, unsigned{kMaxNodeId});
     return 2;
   }
   const ArmConfig curi = curi_arm_config();

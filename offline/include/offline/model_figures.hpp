@@ -3,6 +3,7 @@
 #include <array>
 #include <offline/figure.hpp>
 #include <offline/model_fitting.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,10 @@ template <int D>
 
 // One panel per arm and frame: the demonstrations observed in the frame and the components'
 // Gaussians there (position marginals of the joint over [s; zeta], recovered from the GMR form:
-// mean offset + slope mu_s, covariance Sigma + slope sigma_s^2 slope^T).
+// mean offset + slope mu_s, covariance Sigma + slope sigma_s^2 slope^T). Throws
+// std::invalid_argument when `objects` (the task file's) lacks an object a frame is attached to,
+// or the demonstrations cannot be seen from a frame: a figure without those panels would look
+// complete.
 template <int D>
 [[nodiscard]] std::vector<FigurePanel> frame_panels(const OfflineModel<D>& model,
                                                     const DemonstrationSet& set,
@@ -52,8 +56,22 @@ template <int D>
   const PhaseSamples samples = resample_demonstrations(set, model.timing.phase_samples);
   constexpr std::array<const char*, 2> kArm{"left", "right"};
   for (std::size_t h = 0; h < 2; ++h) {
+    for (std::size_t j = 0; j < layout.arm[h].size(); ++j) {
+      const ModelFrame<double>& f = layout.arm[h][j];
+      if (f.kind == FrameKind::Object && f.object >= objects.size()) {
+        throw std::invalid_argument("the model's " + std::string(kArm[h]) + " frame " +
+                                    std::to_string(j) + " is object " + std::to_string(f.object) +
+                                    ", which the task file does not name (it names " +
+                                    std::to_string(objects.size()) + " objects)");
+      }
+    }
+  }
+  for (std::size_t h = 0; h < 2; ++h) {
     std::vector<Eigen::MatrixXd> data;
-    if (!is_ok(frame_observations<D>(set, samples, layout, h, data))) return panels;
+    if (const Status s = frame_observations<D>(set, samples, layout, h, data); !is_ok(s)) {
+      throw std::invalid_argument(std::string("the demonstrations cannot be seen from the ") +
+                                  kArm[h] + " arm's frames: " + to_string(s));
+    }
     const auto& m = model.arm[h];
     const std::string& color = h == 0 ? kLeftColor : kRightColor;
     for (std::size_t j = 0; j < m.frames; ++j) {

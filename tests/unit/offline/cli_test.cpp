@@ -145,6 +145,15 @@ TEST(Cli, BoxCarryingPipeline) {
   // demonstrations, 2 arms x 4 frames, the motion
   EXPECT_NE(r.err.find("(10 panels)"), std::string::npos) << r.err;
   EXPECT_NE(read(dir / "box.svg").find("left in frame object 1 (box@end)"), std::string::npos);
+  // A task file without the model's objects: the object frames' panels were dropped silently.
+  task["objects"] = nlohmann::json::array();
+  std::ofstream(dir / "no_objects.json") << task.dump();
+  r = birp(dir, "plot --demos box.csv --model box.birp --task no_objects.json -o partial.svg");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("is object 0, which the task file does not name (it names 0 objects)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "partial.svg"));
 }
 
 // Pouring, leader-follower: the follower's model has no end frame; the leader's motion comes
