@@ -2,7 +2,7 @@
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_library(birp_offline STATIC
-  src/atomic_file.cpp
+  src/output_set.cpp
   src/csv_table.cpp
   src/demonstration.cpp
   src/demonstration_file.cpp

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <exception>
 #include <iostream>
+#include <offline/output_set.hpp>
 #include <span>
 #include <string>
 
@@ -44,6 +45,8 @@ void print_usage(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // An interrupted command leaves its outputs as they were and no temporary behind.
+  birp::offline::remove_temporaries_on_signals();
   const std::span<char* const> args(argv, static_cast<std::size_t>(argc));
   if (args.size() < 2 || std::strcmp(args[1], "--help") == 0 || std::strcmp(args[1], "-h") == 0) {
     print_usage(args.size() < 2 ? std::cerr : std::cout);

@@ -1,9 +1,9 @@
 #include <cstdio>
 #include <iostream>
-#include <offline/atomic_file.hpp>
 #include <offline/demonstration_file.hpp>
 #include <offline/model_blob_writer.hpp>
 #include <offline/model_fitting.hpp>
+#include <offline/output_set.hpp>
 #include <offline/text_fields.hpp>
 
 #include "arguments.hpp"
@@ -17,8 +17,9 @@ namespace birp::cli {
 namespace {
 
 template <int D>
-void fit_and_write(const offline::DemonstrationSet& set, const offline::FrameLayout& layout,
-                   const offline::FitOptions& options, const std::string& output) {
+void fit_and_stage(const offline::DemonstrationSet& set, const offline::FrameLayout& layout,
+                   const offline::FitOptions& options, const std::string& output,
+                   offline::OutputSet& outputs) {
   Progress progress;
   offline::FitOptions fit = options;
   fit.progress = [&](const char* model, int iteration, double ll) {
@@ -47,7 +48,7 @@ void fit_and_write(const offline::DemonstrationSet& set, const offline::FrameLay
   }
   // Read back through the robot's validator before anything is written.
   (void)load_model<D>(ModelFile{blob, D}, "the fitted model");
-  offline::write_bytes_atomically(output, blob);
+  outputs.stage_bytes(output, blob);
 }
 
 // The EM and tracking settings, checked before any file is read.
@@ -180,12 +181,15 @@ int fit_command(std::span<char* const> arguments) {
       args.given("--right-frames") ? args.value("--right-frames") : frames,
       args.value("--relative-frames"), coordination, args.number("--sigma-repr"), set);
   report_fit_plan(set, layout, options);
+  // The model and its task file appear together or not at all.
+  offline::OutputSet outputs;
   if (set.dimension == 2) {
-    fit_and_write<2>(set, layout, options, output);
+    fit_and_stage<2>(set, layout, options, output, outputs);
   } else {
-    fit_and_write<3>(set, layout, options, output);
+    fit_and_stage<3>(set, layout, options, output, outputs);
   }
-  offline::write_task(offline::mean_task(set, layout.objects), task_out);
+  offline::stage_task(offline::mean_task(set, layout.objects), task_out, outputs);
+  outputs.commit();
   std::cerr << "wrote " << output << " and " << task_out << "\n";
   return 0;
 }

@@ -91,8 +91,10 @@ int generate(const Arguments& args, const ModelFile& file, const std::string& so
   const Eigen::Index last = generated[0].cols() - 1;
   std::cerr << "final gap between the hands "
             << (generated[0].col(last) - generated[1].col(last)).norm() << "\n";
-  offline::write_demonstrations(offline::as_demonstrations(generated, motion.time_step),
-                                args.value("--output"));
+  // The motion and its leader file appear together or not at all.
+  offline::OutputSet outputs;
+  offline::stage_demonstrations(offline::as_demonstrations(generated, motion.time_step),
+                                args.value("--output"), outputs);
   if (args.given("--leader-csv")) {
     const Arm arm = args.given("--leader-csv-arm")
                         ? parse_arm(args.value("--leader-csv-arm"), "--leader-csv-arm")
@@ -101,8 +103,9 @@ int generate(const Arguments& args, const ModelFile& file, const std::string& so
     trajectory.position = generated[index(arm)];
     for (Eigen::Index t = 0; t <= last; ++t)
       trajectory.time.push_back(static_cast<double>(t) * motion.time_step);
-    offline::write_leader_csv(trajectory, args.value("--leader-csv"));
+    offline::stage_leader_csv(trajectory, args.value("--leader-csv"), outputs);
   }
+  outputs.commit();
   return motion.converged ? 0 : 3;
 }
 

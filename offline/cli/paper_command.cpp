@@ -1,6 +1,6 @@
 #include <filesystem>
 #include <iostream>
-#include <offline/atomic_file.hpp>
+#include <offline/output_set.hpp>
 #include <offline/paper_experiments.hpp>
 #include <offline/text_fields.hpp>
 
@@ -33,14 +33,17 @@ int paper_command(std::span<char* const> arguments) {
       },
       output);
   if (!is_ok(s)) throw std::runtime_error(std::string("experiment failed: ") + to_string(s));
+  // Models, figures and results appear together or not at all.
+  offline::OutputSet outputs;
   for (const auto& [stem, blob] : output.models)
-    offline::write_bytes_atomically(out / "models" / (stem + ".birp"), blob);
+    outputs.stage_bytes(out / "models" / (stem + ".birp"), blob);
   for (const auto& [stem, figure] : output.figures) {
     const std::string svg = offline::render_svg(figure);
-    offline::write_file_atomically(out / (stem + ".svg"), [&](std::ostream& o) { o << svg; });
+    outputs.stage(out / (stem + ".svg"), [&](std::ostream& o) { o << svg; });
   }
   const std::string json = offline::paper_json(output.results);
-  offline::write_file_atomically(out / "paper.json", [&](std::ostream& o) { o << json; });
+  outputs.stage(out / "paper.json", [&](std::ostream& o) { o << json; });
+  outputs.commit();
   std::cout << offline::paper_table(output.results);
   std::cerr << "wrote " << (out / "paper.json").string() << ", " << output.figures.size()
             << " figures and " << output.models.size() << " models\n";

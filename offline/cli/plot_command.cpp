@@ -1,8 +1,8 @@
 #include <filesystem>
 #include <iostream>
-#include <offline/atomic_file.hpp>
 #include <offline/demonstration_file.hpp>
 #include <offline/model_figures.hpp>
+#include <offline/output_set.hpp>
 #include <offline/task.hpp>
 #include <offline/text_fields.hpp>
 

@@ -1,6 +1,6 @@
 #include <filesystem>
 #include <iostream>
-#include <offline/atomic_file.hpp>
+#include <offline/output_set.hpp>
 #include <offline/sigma_sweep.hpp>
 #include <offline/text_fields.hpp>
 

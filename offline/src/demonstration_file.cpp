@@ -1,7 +1,7 @@
-#include <offline/atomic_file.hpp>
 #include <offline/csv_table.hpp>
 #include <offline/demonstration_file.hpp>
 #include <offline/npy_table.hpp>
+#include <offline/output_set.hpp>
 #include <stdexcept>
 
 namespace birp::offline {
@@ -23,10 +23,17 @@ DemonstrationSet read_demonstrations(const std::filesystem::path& path) {
 }
 
 void write_demonstrations(const DemonstrationSet& set, const std::filesystem::path& path) {
+  OutputSet outputs;
+  stage_demonstrations(set, path, outputs);
+  outputs.commit();
+}
+
+void stage_demonstrations(const DemonstrationSet& set, const std::filesystem::path& path,
+                          OutputSet& outputs) {
   check_extension(path);
   validate(set);
   const Table table = to_table(set);
-  write_file_atomically(path, [&](std::ostream& out) {
+  outputs.stage(path, [&](std::ostream& out) {
     if (is_npy(path)) {
       write_npy_table(table, {"demo"}, out);
     } else {

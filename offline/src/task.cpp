@@ -1,4 +1,4 @@
-#include <offline/atomic_file.hpp>
+#include <offline/output_set.hpp>
 #include <offline/task.hpp>
 #include <offline/whole_file.hpp>
 #include <stdexcept>
@@ -135,6 +135,12 @@ Task parse_task(std::string_view text, const std::string& source) {
 }
 
 void write_task(const Task& task, const std::filesystem::path& path) {
+  OutputSet outputs;
+  stage_task(task, path, outputs);
+  outputs.commit();
+}
+
+void stage_task(const Task& task, const std::filesystem::path& path, OutputSet& outputs) {
   nlohmann::json j;
   j["dimension"] = task.dimension;
   j["start"] = {{"left", vector_json(task.start[0])}, {"right", vector_json(task.start[1])}};
@@ -146,7 +152,7 @@ void write_task(const Task& task, const std::filesystem::path& path) {
                             {"position", vector_json(o.position)},
                             {"orientation", {q.x(), q.y(), q.z(), q.w()}}});
   }
-  write_file_atomically(path, [&](std::ostream& out) { out << j.dump(1) << '\n'; });
+  outputs.stage(path, [&](std::ostream& out) { out << j.dump(1) << '\n'; });
 }
 
 }  // namespace birp::offline

@@ -1,6 +1,6 @@
-#include <offline/atomic_file.hpp>
 #include <offline/csv_table.hpp>
 #include <offline/demonstration_file.hpp>
+#include <offline/output_set.hpp>
 #include <offline/phase_samples.hpp>
 #include <offline/text_fields.hpp>
 #include <offline/trajectory_file.hpp>
@@ -44,6 +44,13 @@ Trajectory read_leader_trajectory(const std::filesystem::path& path, Arm arm, in
 }
 
 void write_leader_csv(const Trajectory& trajectory, const std::filesystem::path& path) {
+  OutputSet outputs;
+  stage_leader_csv(trajectory, path, outputs);
+  outputs.commit();
+}
+
+void stage_leader_csv(const Trajectory& trajectory, const std::filesystem::path& path,
+                      OutputSet& outputs) {
   Table table;
   table.columns = kLeaderColumns;
   const auto n = static_cast<Eigen::Index>(trajectory.time.size());
@@ -54,7 +61,7 @@ void write_leader_csv(const Trajectory& trajectory, const std::filesystem::path&
         trajectory.position.col(t).transpose();
     table.values(t, 7) = 1.0;  // qw: the identity orientation
   }
-  write_file_atomically(path, [&](std::ostream& out) { write_csv_table(table, out); });
+  outputs.stage(path, [&](std::ostream& out) { write_csv_table(table, out); });
 }
 
 Eigen::MatrixXd leader_states(const Trajectory& trajectory, double dt, int samples) {

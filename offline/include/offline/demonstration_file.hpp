@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <offline/demonstration.hpp>
+#include <offline/output_set.hpp>
 
 namespace birp::offline {
 
@@ -11,5 +12,8 @@ namespace birp::offline {
 // is atomic (nothing is left behind on failure).
 [[nodiscard]] DemonstrationSet read_demonstrations(const std::filesystem::path& path);
 void write_demonstrations(const DemonstrationSet& set, const std::filesystem::path& path);
+// The same as one of a command's outputs, written when `outputs` is committed.
+void stage_demonstrations(const DemonstrationSet& set, const std::filesystem::path& path,
+                          OutputSet& outputs);
 
 }  // namespace birp::offline

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <offline/demonstration.hpp>
 #include <offline/model_capacity.hpp>
+#include <offline/output_set.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -49,6 +50,8 @@ struct Task {
 // The same from the file's text; `source` names it in messages.
 [[nodiscard]] Task parse_task(std::string_view text, const std::string& source);
 void write_task(const Task& task, const std::filesystem::path& path);
+// The same as one of a command's outputs, written when `outputs` is committed.
+void stage_task(const Task& task, const std::filesystem::path& path, OutputSet& outputs);
 
 // As libbirp's task parameters: frames at the positions, rotated by the objects' orientations
 // (3-D; hands' start and end frames and 2-D objects are not rotated: docs/method-notes.md).

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <offline/demonstration.hpp>
+#include <offline/output_set.hpp>
 #include <vector>
 
 #include <Eigen/Core>
@@ -25,6 +26,9 @@ struct Trajectory {
 // The leader CSV birp-leader reads: `time,x,y,z,qx,qy,qz,qw`, SI, robot frame. Positions of a 2-D
 // model get z = 0; the orientation is the identity (position-only models). Atomic.
 void write_leader_csv(const Trajectory& trajectory, const std::filesystem::path& path);
+// The same as one of a command's outputs, written when `outputs` is committed.
+void stage_leader_csv(const Trajectory& trajectory, const std::filesystem::path& path,
+                      OutputSet& outputs);
 
 // The leader's states on a model's grid: positions at t dt (t < samples), held at the last
 // one after the file ends (the runtime clamps the phase the same way), velocities by central

@@ -139,6 +139,16 @@ TEST(Cli, BoxCarryingPipeline) {
   EXPECT_EQ(leader.substr(0, leader.find('\n')), "time,x,y,z,qx,qy,qz,qw");
   EXPECT_EQ(lines(leader), 101U);  // header + the model's 100 phase samples
   EXPECT_EQ(lines(read(dir / "motion.csv")), 101U);
+  // A second output that cannot be written: the first is not written either (it was, before
+  // a command's outputs were committed together).
+  r = birp(dir, "generate box.birp --task moved.json -o motion2.csv --leader-csv no/leader.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no/leader.csv"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "motion2.csv"));
+  r = birp(dir, "fit box.csv -o box2.birp --frames start,box,box@end --task-out no/box2.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no/box2.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "box2.birp"));
 
   r = birp(dir, "plot --demos box.csv --model box.birp --motion motion.csv -o box.svg");
   ASSERT_EQ(r.status, 0) << r.err;
