@@ -1,6 +1,8 @@
 // The ArmMaster against birp-sim-arm over SocketCAN, with can-utils as independent witnesses.
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <drivers/bcm_sync_producer.hpp>
 #include <drivers/emcy.hpp>
 #include <fstream>
 
@@ -148,7 +150,9 @@ TEST_F(ArmOnVcan, AFloodOfForeignAndMalformedFramesIsCountedAndIgnored) {
   EXPECT_TRUE(sim_.running()) << "birp-sim-arm died in the flood";
 }
 
-TEST_F(ArmOnVcan, BusOffFromTheControllerIsReported) {
+// Bus-off faults the arm; once the controller reports its restart the fault can be reset, but the
+// arm never resumes by itself.
+TEST_F(ArmOnVcan, BusOffFromTheControllerIsReportedAndResetOnceTheBusIsBack) {
   start_sim();
   bring_up_and_enable();
   (void)stream(50);
@@ -161,6 +165,110 @@ TEST_F(ArmOnVcan, BusOffFromTheControllerIsReported) {
   EXPECT_EQ(master_.fault().kind, FaultKind::BusOff);
   EXPECT_EQ(master_.fault().joint, -1);
   EXPECT_EQ(bus_.state(), BusState::BusOff);
+  // While the bus is off a reset cannot clear the fault: it is raised again at once.
+  ASSERT_EQ(master_.reset_faults(), Status::Ok);
+  for (int k = 0; k < 25; ++k)
+    (void)cycle();
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  // The controller restarted (CAN_ERR_FLAG | CAN_ERR_RESTARTED): still faulted until reset.
+  ChildProcess restarted;
+  ASSERT_TRUE(restarted.start({"cansend", interface_, "20000100#0000000000000000"}));
+  EXPECT_EQ(restarted.wait(), 0);
+  for (int k = 0; k < 50; ++k)
+    (void)cycle();
+  EXPECT_EQ(bus_.state(), BusState::ErrorActive);
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  ASSERT_EQ(master_.reset_faults(), Status::Ok);
+  ASSERT_TRUE(run_until(ArmPhase::Ready, 200)) << describe();
+  ASSERT_EQ(master_.enable(), Status::Ok);
+  ASSERT_TRUE(run_until(ArmPhase::OperationEnabled, 200)) << describe();
+  EXPECT_EQ(stream(200), 200) << describe();
+}
+
+// The drives lose power (birp-sim-arm killed) and come back (started again): the arm faults
+// within the feedback or heartbeat limit, stays faulted when they return (a reset cannot bring
+// back drives that rebooted unconfigured: it faults again), and only a new bring-up resumes.
+TEST_F(ArmOnVcan, DrivesThatDropOffAndReturnStayFaultedUntilBroughtUpAgain) {
+  start_sim();
+  bring_up_and_enable();
+  ASSERT_EQ(stream(100), 100) << describe();
+  EXPECT_EQ(sim_.wait(std::chrono::milliseconds(0)), 128 + SIGKILL);  // power gone, no goodbye
+  (void)stream(1000);
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  EXPECT_TRUE(master_.fault().kind == FaultKind::FeedbackLost ||
+              master_.fault().kind == FaultKind::HeartbeatLost)
+      << describe();
+  start_sim();  // the drives boot again, pre-operational, with their default configuration
+  for (int k = 0; k < 100; ++k)
+    (void)cycle();
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  ASSERT_EQ(master_.reset_faults(), Status::Ok);
+  for (int k = 0; k < 300 && master_.phase() != ArmPhase::Faulted; ++k) {
+    ASSERT_NE(master_.phase(), ArmPhase::OperationEnabled) << "moved unconfigured drives";
+    (void)cycle();
+  }
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  ASSERT_EQ(master_.shutdown(), Status::Ok);
+  ASSERT_EQ(master_.phase(), ArmPhase::Off);
+  bring_up_and_enable();
+  EXPECT_EQ(stream(200), 200) << describe();
+}
+
+// An EMCY storm at the bus's full rate from every drive's identifier: the first EMCY with an
+// error code faults its drive and quick-stops the others; the rest are counted, the arm stays
+// faulted through the storm, and a reset afterwards brings it back.
+TEST_F(ArmOnVcan, AnEmergencyStormFaultsOnceAndTheArmCanBeResetAfterIt) {
+  start_sim();
+  bring_up_and_enable();
+  ASSERT_EQ(stream(50), 50) << describe();
+  const std::uint64_t frames_before = master_.counters().frames;
+  std::vector<ChildProcess> storms(7);
+  for (std::size_t j = 0; j < storms.size(); ++j) {
+    const std::string id = "08" + std::to_string(j + 1);
+    // -g 0: no gap (as fast as the bus takes them); -D i: error codes counting up from 0.
+    ASSERT_TRUE(storms[j].start(
+        {"cangen", interface_, "-g", "0", "-I", id, "-L", "8", "-D", "i", "-n", "2000"}));
+  }
+  bool faulted = false;
+  for (bool busy = true; busy;) {
+    (void)cycle();
+    faulted = faulted || master_.phase() == ArmPhase::Faulted;
+    ASSERT_FALSE(faulted && master_.phase() == ArmPhase::OperationEnabled) << "resumed by itself";
+    busy = false;
+    for (ChildProcess& c : storms)
+      busy = busy || c.running();
+  }
+  for (ChildProcess& c : storms)
+    EXPECT_EQ(c.wait(), 0);
+  for (int extra = 0; extra < 25; ++extra)
+    (void)cycle();
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  EXPECT_EQ(master_.fault().kind, FaultKind::Emergency) << describe();
+  EXPECT_GT(master_.counters().frames - frames_before, 1000U);
+  EXPECT_TRUE(sim_.running()) << "birp-sim-arm died in the storm";
+  ASSERT_EQ(master_.reset_faults(), Status::Ok);
+  ASSERT_TRUE(run_until(ArmPhase::Ready, 200)) << describe();
+  ASSERT_EQ(master_.enable(), Status::Ok);
+  ASSERT_TRUE(run_until(ArmPhase::OperationEnabled, 200)) << describe();
+  EXPECT_EQ(stream(200), 200) << describe();
+}
+
+// SYNC from the kernel (a BcmSyncProducer, as birp-runtime runs it): when it stops, the drives
+// stop answering and the arm faults within the feedback limit.
+TEST_F(ArmOnVcan, WhenTheSyncProducerStopsTheArmFaultsWithinTheFeedbackLimit) {
+  config_.produce_sync = false;
+  BcmSyncProducer sync;
+  ASSERT_EQ(sync.start(interface_.c_str(), config_.cycle_period_ns), Status::Ok);
+  start_sim();
+  bring_up_and_enable();
+  ASSERT_EQ(stream(200), 200) << describe();
+  sync.stop();
+  const std::uint64_t cycles_at_stop = master_.counters().cycles;
+  (void)stream(1000);
+  ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
+  EXPECT_EQ(master_.fault().kind, FaultKind::FeedbackLost) << describe();
+  // feedback_miss_limit cycles without a TPDO, and a few for the last answers in flight.
+  EXPECT_LE(master_.counters().cycles - cycles_at_stop, config_.feedback_miss_limit + 5U);
 }
 
 TEST_F(ArmOnVcan, ADriveThatRefusesTheModeFailsTheBringUp) {
