@@ -56,9 +56,12 @@ void LeaderPoseReceiver::take(const LeaderPoseMessage& message, std::uint32_t se
                               std::int64_t now_ns) {
   const std::uint32_t mask = sequence_bits == 32 ? 0xFFFF'FFFFU : (1U << sequence_bits) - 1U;
   const std::uint32_t half_range = mask / 2 + 1;
-  if (counters_.poses > 0 && state(now_ns) == LeaderStreamState::Stale) {
+  const bool repeat =
+      message.sequence == latest_.sequence && message.timestamp_us == latest_.timestamp_us;
+  if (counters_.poses > 0 && state(now_ns) == LeaderStreamState::Stale && !repeat) {
     // After a silence the sender may have restarted its counter: comparing with the old one
-    // would drop every pose until the new counter passed it.
+    // would drop every pose until the new counter passed it. A repeat of the latest pose
+    // (sequence and timestamp) is no restart but a frozen sender: a duplicate, below.
     ++counters_.resyncs;
   } else if (counters_.poses > 0) {
     // Newer when ahead by 1 up to half the sequence range, both included (the protocol's rule).

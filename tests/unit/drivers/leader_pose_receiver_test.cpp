@@ -106,6 +106,28 @@ TEST(LeaderPoseReceiver, AfterAStaleSilenceTheNextPoseIsTakenWhateverItsSequence
   EXPECT_EQ(receiver.latest().sequence, 1U);
 }
 
+// A frozen sender repeats its last pose, sequence and timestamp unchanged. Before, the first
+// repeat after the stale timeout was taken as a restarted sender's (a resync): the stream
+// flapped back to fresh on an old pose, every stale timeout, as long as the repeats went on.
+TEST(LeaderPoseReceiver, AFrozenSenderRepeatingItsLastPoseStaysStale) {
+  for (const bool fd : {false, true}) {
+    LeaderPoseReceiver receiver({kLeaderPoseDefaultBaseId, 50 * kMs});
+    const auto send = fd ? send_fd : send_classic;
+    send(receiver, 7, 100 * kMs);
+    for (std::int64_t t = 110; t <= 400; t += 10) {
+      send(receiver, 7, t * kMs);
+      EXPECT_EQ(receiver.state(t * kMs),
+                t <= 150 ? LeaderStreamState::Fresh : LeaderStreamState::Stale)
+          << "fd " << fd << " at " << t << " ms";
+    }
+    EXPECT_EQ(receiver.counters().poses, 1U) << fd;
+    EXPECT_EQ(receiver.counters().resyncs, 0U) << fd;
+    EXPECT_EQ(receiver.counters().late_or_duplicate, 30U) << fd;
+    send(receiver, 8, 410 * kMs);  // it thaws: the next pose is taken
+    EXPECT_EQ(receiver.state(410 * kMs), LeaderStreamState::Fresh) << fd;
+  }
+}
+
 TEST(LeaderPoseReceiver, AStreamThatStopsGoesStale) {
   LeaderPoseReceiver receiver({kLeaderPoseDefaultBaseId, 50 * kMs});
   send_fd(receiver, 1, 100 * kMs);
