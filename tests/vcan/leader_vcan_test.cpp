@@ -125,5 +125,58 @@ TEST(LeaderStream, TheDecoderRejectsMalformedFramesFromTheBus) {
   EXPECT_EQ(receiver.state(monotonic_now_ns()), LeaderStreamState::NoData);
 }
 
+// Poses over the bus duplicated, out of order, then a frozen sender repeating its last pose
+// every 10 ms: the duplicates and the late pose are dropped, and the frozen stream goes stale
+// and stays stale until a new pose comes.
+TEST(LeaderStream, DuplicatedLateAndFrozenPosesFromTheBus) {
+  for (const bool fd : {false, true}) {
+    SocketCanBus rx = testing::open_vcan(true);
+    SocketCanBus tx = testing::open_vcan(true);
+    LeaderPoseReceiver receiver;
+    const auto send_pose = [&](std::uint32_t sequence, std::uint64_t timestamp_us) {
+      LeaderPoseMessage message;
+      message.pose.position = {0.5, 0.001 * sequence, 0.3};
+      message.sequence = sequence;
+      message.timestamp_us = timestamp_us;
+      if (fd) {
+        CanFrame frame;
+        ASSERT_EQ(encode_leader_pose(message, kLeaderPoseDefaultBaseId, frame), Status::Ok);
+        ASSERT_EQ(tx.send(frame), Status::Ok);
+      } else {
+        std::array<CanFrame, 3> frames{};
+        ASSERT_EQ(encode_leader_pose(message, kLeaderPoseDefaultBaseId, frames), Status::Ok);
+        for (const CanFrame& f : frames)
+          ASSERT_EQ(tx.send(f), Status::Ok);
+      }
+    };
+    const auto take_all = [&] {
+      CanFrame frame;
+      while (is_ok(rx.receive(frame, 5'000)))
+        (void)receiver.accept(frame, monotonic_now_ns());
+    };
+    for (const std::uint32_t sequence : {10U, 11U, 11U, 9U, 12U}) {
+      send_pose(sequence, 1000ULL * sequence);
+      take_all();
+    }
+    EXPECT_EQ(receiver.counters().poses, 3U) << fd;
+    EXPECT_EQ(receiver.counters().late_or_duplicate, 2U) << fd;
+    EXPECT_EQ(receiver.latest().sequence, 12U) << fd;
+    const std::int64_t frozen_at = monotonic_now_ns();
+    while (monotonic_now_ns() - frozen_at < 300'000'000) {
+      send_pose(12, 12'000);
+      take_all();
+      sleep_until_ns(monotonic_now_ns() + 10'000'000);
+    }
+    EXPECT_EQ(receiver.state(monotonic_now_ns()), LeaderStreamState::Stale) << fd;
+    EXPECT_EQ(receiver.counters().poses, 3U) << fd;
+    EXPECT_EQ(receiver.counters().resyncs, 0U) << fd;
+    EXPECT_GE(receiver.counters().late_or_duplicate, 2U + 10U) << fd;
+    send_pose(13, 13'000);
+    take_all();
+    EXPECT_EQ(receiver.state(monotonic_now_ns()), LeaderStreamState::Fresh) << fd;
+    EXPECT_EQ(receiver.counters().malformed, 0U) << fd;
+  }
+}
+
 }  // namespace
 }  // namespace birp::drivers
