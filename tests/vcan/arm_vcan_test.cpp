@@ -150,6 +150,33 @@ TEST_F(ArmOnVcan, AFloodOfForeignAndMalformedFramesIsCountedAndIgnored) {
   EXPECT_TRUE(sim_.running()) << "birp-sim-arm died in the flood";
 }
 
+// One second of foreign frames at the full rate of a classic 1 Mbit/s bus (8000 frames/s; vcan
+// itself has no rate): every one counted and ignored, every cycle of the arm's tracking on time.
+TEST_F(ArmOnVcan, AFloodAtAClassicBusFullRateIsCountedWhileTheArmTracks) {
+  start_sim();
+  bring_up_and_enable();
+  ChildProcess cangen;
+  ASSERT_TRUE(cangen.start({"cangen", interface_, "-g", "0.125", "-p", "10", "-e", "-n", "8000"}));
+  int k = 0;
+  for (; cangen.running() && k < 20000; ++k) {
+    ASSERT_EQ(master_.set_targets(wave(k)), Status::Ok);
+    ASSERT_EQ(cycle(), Status::Ok) << "cycle " << k << ": " << describe();
+  }
+  EXPECT_EQ(cangen.wait(), 0);
+  for (int extra = 0; extra < 50; ++extra, ++k) {
+    ASSERT_EQ(master_.set_targets(wave(k)), Status::Ok);
+    ASSERT_EQ(cycle(), Status::Ok) << describe();
+  }
+  EXPECT_EQ(master_.phase(), ArmPhase::OperationEnabled);
+  if (bus_.counters().rx_overflow == 0) {
+    EXPECT_EQ(master_.counters().foreign, 8000U);
+  } else {
+    EXPECT_LE(master_.counters().foreign, 8000U);
+  }
+  EXPECT_EQ(master_.counters().malformed, 0U);
+  EXPECT_TRUE(sim_.running()) << "birp-sim-arm died in the flood";
+}
+
 // Bus-off faults the arm; once the controller reports its restart the fault can be reset, but the
 // arm never resumes by itself.
 TEST_F(ArmOnVcan, BusOffFromTheControllerIsReportedAndResetOnceTheBusIsBack) {
