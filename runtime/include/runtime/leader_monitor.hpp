@@ -18,7 +18,8 @@ struct LeaderEstimate {
 // Supervises the leader's pose stream: accepts new samples, rejects non-finite, out-of-order
 // and implausible ones (a jump is accepted only once `confirmation` consecutive samples agree on
 // the new place, and then without a velocity spike), estimates the velocity, and says when the
-// stream went stale. Never allocates; every input is data from the bus and may be garbage.
+// stream went stale. After a stale silence the stream starts afresh, as at its first sample. Never
+// allocates; every input is data from the bus and may be garbage.
 template <typename S>
 class LeaderMonitor {
  public:
@@ -61,7 +62,9 @@ class LeaderMonitor {
       events.leader_non_finite_rejected = true;
       return;
     }
-    if (!accepted_) {
+    // The first sample, and the first after a stale silence, start the stream: a leader that
+    // rebooted restarts its clock, and nothing that came before bounds where it is now.
+    if (!accepted_ || pose.received - last_received_ > stale_timeout_) {
       accept(pose, Vec<S, 3>::Zero());
       events.leader_sample_accepted = true;
       return;

@@ -71,6 +71,34 @@ TEST_F(LeaderMonitorTest, RejectsNonFiniteAndOutOfOrderSamples) {
   EXPECT_EQ(e.position, (Vec<double, 3>(0.5, 0.1, 1.0)));
 }
 
+// A leader that rebooted: after a stale silence its clock starts again near zero. Before, every
+// sample was rejected as out of order until the new clock passed the old one (found by the
+// robot loop's soak: the follower held for good after a leader up 5000 s restarted).
+TEST_F(LeaderMonitorTest, AfterAStaleSilenceTheStreamStartsAfreshWhateverItsClock) {
+  for (int i = 0; i <= 10; ++i)
+    feed(5000.0 + 0.01 * i, {0.5, 0.1, 1.0}, 5000.0 + 0.01 * i);
+  // Stamped by the leader's restarted clock, received on ours.
+  const auto send = [&](double stamp, double received) {
+    pose.valid = true;
+    ++pose.sequence;
+    pose.stamp = stamp;
+    pose.received = received;
+    pose.position = {0.52, 0.1, 1.0};
+    events = {};
+    return monitor.update(pose, received, events);
+  };
+  const LeaderEstimate<double> e = send(0.001, 5000.5);
+  EXPECT_TRUE(events.leader_sample_accepted);
+  EXPECT_FALSE(events.leader_out_of_order_rejected);
+  EXPECT_FALSE(e.stale);
+  EXPECT_TRUE(e.velocity.isZero());  // no velocity across the silence
+  // Within the new stream, order is enforced again.
+  (void)send(0.011, 5000.51);
+  EXPECT_TRUE(events.leader_sample_accepted);
+  (void)send(0.005, 5000.52);
+  EXPECT_TRUE(events.leader_out_of_order_rejected);
+}
+
 // A jump is ignored until kConfirm consecutive samples agree on the new place; then it is taken
 // without a velocity spike. A single outlier is ignored for good.
 TEST_F(LeaderMonitorTest, ConfirmsJumpsBeforeAcceptingThem) {
