@@ -1,99 +1,19 @@
 // The robot loop over an in-memory bus: the simulated CURI arm's drives, a leader streaming
-// poses, and the controller on the golden model, cycled in lock step.
+// poses, and the controller on the golden model, cycled in lock step (robot_loop_rig.hpp).
 #include <drivers/leader_pose.hpp>
+#include <memory>
 #include <runtime/robot_loop.hpp>
 #include <runtime/run_outcome.hpp>
-#include <vector>
 
 #include "../../support/allocation_counter.hpp"
-#include "../../support/curi_simulated_arm.hpp"
-#include "../../support/memory_can_bus.hpp"
-#include "controller_fixture.hpp"
+#include "robot_loop_rig.hpp"
 
 namespace birp::runtime {
 namespace {
 
-using birp::testing::MemoryCanBus;
 using drivers::ArmPhase;
-using testing::CuriControllerFixture;
-
-std::int64_t g_now = 1'000'000'000;
-std::int64_t test_clock() {
-  return g_now;
-}
-
-struct LoopRig {
-  explicit LoopRig(const drivers::SimulatedArmConfig& sim_config = arm_at_ready()) {
-    fixture.config.control_period = 0.004;  // CURI's 250 Hz: what a 1 Mbit/s bus carries
-    EXPECT_EQ(fixture.configure(fixture_blob()).status, Status::Ok);
-    EXPECT_EQ(sim.power_on(sim_config, g_now), drivers::Status::Ok);
-    config.cycle_period_ns = 4'000'000;
-  }
-
-  static std::vector<std::byte> fixture_blob() { return testing::golden_blob(); }
-
-  // The left arm (the fixture's follower) starting at the ready posture, inside its limits.
-  static drivers::SimulatedArmConfig arm_at_ready() {
-    drivers::SimulatedArmConfig sim = birp::testing::curi_simulated_arm();
-    const Vec<double, 7> ready = curi_ready_posture(Arm::Left);
-    for (std::size_t j = 0; j < 7; ++j)
-      sim.joints[j].initial_position = ready(static_cast<Eigen::Index>(j));
-    return sim;
-  }
-
-  // The leader's pose, a slow circle in front of the robot (stopped where it is once
-  // leader_moves is false), three classic frames.
-  void send_leader_pose() {
-    drivers::LeaderPoseMessage message;
-    if (leader_moves) leader_time = 1e-9 * static_cast<double>(g_now);
-    const double t = leader_time;
-    message.pose.position = {0.6 + 0.05 * std::cos(t), 0.05 * std::sin(t), 1.0};
-    message.sequence = sequence++;
-    message.timestamp_us = static_cast<std::uint64_t>(g_now / 1000);
-    std::array<drivers::CanFrame, 3> frames{};
-    ASSERT_EQ(drivers::encode_leader_pose(message, drivers::kLeaderPoseDefaultBaseId, frames),
-              drivers::Status::Ok);
-    for (const drivers::CanFrame& frame : frames)
-      ASSERT_EQ(leader_sender.send(frame), drivers::Status::Ok);
-  }
-
-  // One period: the loop's cycle, then the drives answer what it sent.
-  void cycle(bool with_leader) {
-    g_now += config.cycle_period_ns;
-    if (with_leader && (g_now / config.cycle_period_ns) % 5 == 0) send_leader_pose();
-    loop.cycle(g_now);
-    drivers::CanFrame frame;
-    while (is_ok(sim_bus.receive(frame, 0)))
-      sim.on_frame(frame, g_now);
-    sim.poll(g_now);
-  }
-
-  // Started on the default leader set and brought up until it controls (no leader yet).
-  [[nodiscard]] bool start_controlling() {
-    return is_ok(loop.start(config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, log, g_now)) &&
-           run_until(LoopState::Controlling, 2000, false);
-  }
-
-  bool run_until(LoopState state, int max_cycles, bool with_leader) {
-    for (int i = 0; i < max_cycles && loop.state() != state; ++i)
-      cycle(with_leader);
-    return loop.state() == state;
-  }
-
-  CuriControllerFixture fixture;
-  MemoryCanBus::Network network;
-  MemoryCanBus arm_bus{network};
-  MemoryCanBus leader_bus{network};
-  MemoryCanBus sim_bus{network};
-  MemoryCanBus leader_sender{network};
-  drivers::SimulatedArm sim{sim_bus};
-  drivers::ArmConfig config = drivers::curi_arm_config();
-  RobotLoop loop{*fixture.controller, arm_bus, leader_bus, test_clock};
-  std::vector<CycleRecord> log = std::vector<CycleRecord>(20'000);
-  std::uint32_t sequence = 0;
-  bool leader_moves = true;
-  double leader_time = 0.0;
-};
+using testing::g_now;
+using testing::LoopRig;
 
 TEST(RobotLoop, BringsUpControlsAndShutsDownWithoutAllocatingInTheCycle) {
   auto rig = std::make_unique<LoopRig>();
