@@ -150,28 +150,38 @@ TEST_F(ArmOnVcan, AFloodOfForeignAndMalformedFramesIsCountedAndIgnored) {
   EXPECT_TRUE(sim_.running()) << "birp-sim-arm died in the flood";
 }
 
-// One second of foreign frames at the full rate of a classic 1 Mbit/s bus (8000 frames/s; vcan
-// itself has no rate): every one counted and ignored, every cycle of the arm's tracking on time.
+// Foreign frames at the full rate of a classic 1 Mbit/s bus (8000 frames/s, vcan itself has no
+// rate) for a second: 32 sent in a burst before each 4 ms cycle, from a socket of their own. Every
+// one is counted and ignored, every cycle of the arm's tracking is Ok.
 TEST_F(ArmOnVcan, AFloodAtAClassicBusFullRateIsCountedWhileTheArmTracks) {
   start_sim();
   bring_up_and_enable();
-  ChildProcess cangen;
-  ASSERT_TRUE(cangen.start({"cangen", interface_, "-g", "0.125", "-p", "10", "-e", "-n", "8000"}));
+  SocketCanBus flood = testing::open_vcan();
+  constexpr int kCycles = 250;
+  constexpr int kPerCycle = 32;
+  CanFrame frame;
+  frame.extended = true;
+  frame.length = 8;
   int k = 0;
-  for (; cangen.running() && k < 20000; ++k) {
+  for (; k < kCycles; ++k) {
+    for (int i = 0; i < kPerCycle; ++i) {
+      frame.id = static_cast<std::uint32_t>(0x1000000 + k * kPerCycle + i);
+      frame.data[0] = static_cast<std::uint8_t>(i);
+      ASSERT_EQ(flood.send(frame), Status::Ok) << "cycle " << k;
+    }
     ASSERT_EQ(master_.set_targets(wave(k)), Status::Ok);
     ASSERT_EQ(cycle(), Status::Ok) << "cycle " << k << ": " << describe();
   }
-  EXPECT_EQ(cangen.wait(), 0);
   for (int extra = 0; extra < 50; ++extra, ++k) {
     ASSERT_EQ(master_.set_targets(wave(k)), Status::Ok);
     ASSERT_EQ(cycle(), Status::Ok) << describe();
   }
   EXPECT_EQ(master_.phase(), ArmPhase::OperationEnabled);
+  constexpr std::uint64_t kSent = std::uint64_t{kCycles} * kPerCycle;
   if (bus_.counters().rx_overflow == 0) {
-    EXPECT_EQ(master_.counters().foreign, 8000U);
-  } else {
-    EXPECT_LE(master_.counters().foreign, 8000U);
+    EXPECT_EQ(master_.counters().foreign, kSent);
+  } else {  // the kernel dropped some: all that came were counted, none more
+    EXPECT_LE(master_.counters().foreign, kSent);
   }
   EXPECT_EQ(master_.counters().malformed, 0U);
   EXPECT_TRUE(sim_.running()) << "birp-sim-arm died in the flood";
