@@ -101,8 +101,14 @@ Task parse_task(std::string_view text, const std::string& source) {
   }
   Task task;
   try {
-    task.dimension = j.at("dimension").get<int>();
-    if (task.dimension < 1 || task.dimension > 16) throw std::invalid_argument("dimension");
+    // An integer, checked before it is converted: a float was truncated (2.5 read as 2) and one
+    // beyond int's range was undefined behaviour (found by the task fuzz target).
+    const nlohmann::json& dimension = j.at("dimension");
+    if (!dimension.is_number_integer() || dimension.get<std::int64_t>() < 1 ||
+        dimension.get<std::int64_t>() > 16) {
+      throw std::invalid_argument(source + ": dimension must be an integer in [1, 16]");
+    }
+    task.dimension = dimension.get<int>();
     const char* arms[] = {"left", "right"};
     for (std::size_t h = 0; h < 2; ++h) {
       task.start[h] =
