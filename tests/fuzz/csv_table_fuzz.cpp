@@ -1,28 +1,17 @@
 // Fuzz target: canonical CSV demonstrations (the table, then the demonstrations in it), and the
 // writer as an oracle: what was read, written and read again is the same table.
 #include <offline/csv_table.hpp>
-#include <sstream>
-#include <stdexcept>
 
-#include "fuzz_input.hpp"
+#include "table_round_trip.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace birp::offline;
-  Table table;
-  try {
-    table = parse_csv_table(birp::testing::as_text(data, size), "fuzz.csv");
-  } catch (const std::invalid_argument&) {
-    return 0;
-  }
-  std::ostringstream written;
-  write_csv_table(table, written);
-  const Table again = parse_csv_table(written.str(), "written.csv");
-  if (again.columns != table.columns || again.values != table.values) {
-    birp::testing::violated();
-  }
-  try {
-    (void)from_table(table, "fuzz.csv");
-  } catch (const std::invalid_argument&) {
-  }
+  birp::testing::check_table_round_trip(
+      birp::testing::as_text(data, size),
+      [](std::string_view bytes, const std::string& source) {
+        return birp::offline::parse_csv_table(bytes, source);
+      },
+      [](const birp::offline::Table& table, std::ostream& out) {
+        birp::offline::write_csv_table(table, out);
+      });
   return 0;
 }

@@ -72,6 +72,15 @@ class ArmOnVcan : public ::testing::Test {
       start_[j] = master_.joint(j).position;
   }
 
+  // Out of Faulted: reset, enable, and 200 cycles of the wave in operation.
+  void reset_enable_and_stream() {
+    ASSERT_EQ(master_.reset_faults(), drivers::Status::Ok);
+    ASSERT_TRUE(run_until(drivers::ArmPhase::Ready, 200)) << describe();
+    ASSERT_EQ(master_.enable(), drivers::Status::Ok);
+    ASSERT_TRUE(run_until(drivers::ArmPhase::OperationEnabled, 200)) << describe();
+    EXPECT_EQ(stream(200), 200) << describe();
+  }
+
   // A smooth motion from where the joints were enabled, within CURI's velocity limits.
   std::array<double, 7> wave(int cycle) const {
     std::array<double, 7> q{};

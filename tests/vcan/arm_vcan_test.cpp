@@ -215,11 +215,7 @@ TEST_F(ArmOnVcan, BusOffFromTheControllerIsReportedAndResetOnceTheBusIsBack) {
     (void)cycle();
   EXPECT_EQ(bus_.state(), BusState::ErrorActive);
   ASSERT_EQ(master_.phase(), ArmPhase::Faulted) << describe();
-  ASSERT_EQ(master_.reset_faults(), Status::Ok);
-  ASSERT_TRUE(run_until(ArmPhase::Ready, 200)) << describe();
-  ASSERT_EQ(master_.enable(), Status::Ok);
-  ASSERT_TRUE(run_until(ArmPhase::OperationEnabled, 200)) << describe();
-  EXPECT_EQ(stream(200), 200) << describe();
+  reset_enable_and_stream();
 }
 
 // The drives lose power (birp-sim-arm killed) and come back (started again): the arm faults
@@ -283,11 +279,7 @@ TEST_F(ArmOnVcan, AnEmergencyStormFaultsOnceAndTheArmCanBeResetAfterIt) {
   EXPECT_EQ(master_.fault().kind, FaultKind::Emergency) << describe();
   EXPECT_GT(master_.counters().frames - frames_before, 1000U);
   EXPECT_TRUE(sim_.running()) << "birp-sim-arm died in the storm";
-  ASSERT_EQ(master_.reset_faults(), Status::Ok);
-  ASSERT_TRUE(run_until(ArmPhase::Ready, 200)) << describe();
-  ASSERT_EQ(master_.enable(), Status::Ok);
-  ASSERT_TRUE(run_until(ArmPhase::OperationEnabled, 200)) << describe();
-  EXPECT_EQ(stream(200), 200) << describe();
+  reset_enable_and_stream();
 }
 
 // SYNC from the kernel (a BcmSyncProducer, as birp-runtime runs it): when it stops, the drives
