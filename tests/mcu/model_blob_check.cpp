@@ -64,13 +64,13 @@ constexpr std::array kCorruptions{
                [](Bytes& b) {
                  testing::put_f32(b, kFirstFrameWeight, std::numeric_limits<float>::quiet_NaN());
                },
-               Status::NonFinite, "frame weight", true},
+               Status::NonFinite, "frame weight (0, 1e6]", true},
     Corruption{"NaN conditional offset",
                [](Bytes& b) {
                  testing::put_f32(b, kFirstConditional + 8,
                                   std::numeric_limits<float>::quiet_NaN());
                },
-               Status::NonFinite, "conditional offset", true},
+               Status::NonFinite, "conditional offset (|x| <= 1e3)", true},
     Corruption{"9 components, capacity 8", [](Bytes& b) { b[kSection0 + 1] = std::byte{K + 1}; },
                Status::CapacityExceeded, "component count", true},
     Corruption{"5 frames, capacity 4", [](Bytes& b) { b[kSection0 + 2] = std::byte{P + 1}; },
