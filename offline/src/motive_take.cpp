@@ -147,8 +147,11 @@ MotiveTake parse_motive_take(std::string_view bytes, const std::string& source,
     }
     double frame = 0.0;
     double time = 0.0;
-    if (!parse_number(f[0], frame) || frame != std::floor(frame)) {
-      fail(i, "frame number '" + std::string(f[0]) + "' is not an integer");
+    // Within the integers a double holds exactly, so that the conversion below is defined (a
+    // frame of 1e50 was undefined behaviour: found by the Motive fuzz target).
+    if (!parse_number(f[0], frame) || frame != std::floor(frame) || frame < 0.0 ||
+        frame > 9007199254740992.0) {
+      fail(i, "frame number '" + std::string(f[0]) + "' is not an integer in [0, 2^53]");
     }
     if (!parse_number(f[1], time)) fail(i, "time '" + std::string(f[1]) + "' is not a number");
     if (take.frame.empty()) first_time = time;

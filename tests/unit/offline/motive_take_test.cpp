@@ -191,6 +191,19 @@ TEST(MotiveTake, NamesGarbageCellsByLineColumnAndBody) {
   EXPECT_EQ(import_error(BrokenCopy(markers).path), "no error");
 }
 
+// A frame number beyond the integers a double holds exactly was converted to long: undefined
+// behaviour (found by the Motive fuzz target: "1.11111e+50 is outside the range of ... 'long'").
+TEST(MotiveTake, RefusesFrameNumbersOutOfRange) {
+  for (const std::string bad : {"1e50", "-1", "9007199254740994"}) {
+    std::vector<std::string> lines = take_lines();
+    set_cells(lines, 100, 100, 0, 1, bad);
+    const std::string error = import_error(BrokenCopy(lines).path);
+    EXPECT_NE(error.find(":108: frame number '" + bad + "' is not an integer in [0, 2^53]"),
+              std::string::npos)
+        << error;
+  }
+}
+
 // Newer Motive versions add a `Parent` header row: the header is found by content.
 TEST(MotiveTake, FindsTheHeaderWithAParentRow) {
   std::vector<std::string> lines = take_lines();
