@@ -51,5 +51,5 @@ add_executable(birp_cli
   cli/progress.cpp
   cli/sweep_command.cpp
   cli/synth_command.cpp)
-target_link_libraries(birp_cli PRIVATE birp_offline nlohmann_json::nlohmann_json birp_warnings)
+target_link_libraries(birp_cli PRIVATE birp_offline birp_cli11 nlohmann_json::nlohmann_json birp_warnings)
 set_target_properties(birp_cli PROPERTIES OUTPUT_NAME birp)

@@ -1,5 +1,6 @@
 #include "arguments.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 #include <offline/text_fields.hpp>
@@ -17,43 +18,36 @@ Arguments::Arguments(std::string usage, std::string description, std::vector<Opt
 }
 
 bool Arguments::parse(std::span<char* const> arguments) {
-  for (std::size_t i = 0; i < arguments.size(); ++i) {
-    std::string arg = arguments[i];
-    if (arg.size() < 2 || arg[0] != '-' ||
-        (arg.size() > 1 && std::isdigit(static_cast<unsigned char>(arg[1])) != 0)) {
-      positionals_.push_back(arg);
-      continue;
+  // CLI11 parses; the table above stays the one place that names, documents and reads options.
+  CLI::App app;
+  app.set_help_flag();
+  std::vector<std::pair<const OptionSpec*, CLI::Option*>> declared;
+  for (const OptionSpec& o : options_) {
+    const std::string names = o.short_name.empty() ? o.name : o.short_name + "," + o.name;
+    CLI::Option* option = o.value_name.empty() ? app.add_flag(names)->disable_flag_override()
+                                               : app.add_option(names)->type_name(o.value_name);
+    if (o.repeatable) option->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    declared.emplace_back(&o, option);
+  }
+  app.add_option("arguments", positionals_)->expected(0, CLI::detail::expected_max_vector_size);
+  std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    if (app.get_option("--help")->count() == 0) throw UsageError(e.what());
+  }
+  if (app.get_option("--help")->count() > 0) {
+    std::cout << help();
+    return false;
+  }
+  for (const auto& [spec, option] : declared) {
+    if (!spec->repeatable && option->count() > 1) throw UsageError(spec->name + " given twice");
+    if (spec->value_name.empty()) {
+      if (option->count() > 0) given_.emplace_back(spec->name, "");
+    } else {
+      for (const std::string& value : option->results())
+        given_.emplace_back(spec->name, value);
     }
-    std::string inline_value;
-    bool has_inline = false;
-    if (const std::size_t eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
-      inline_value = arg.substr(eq + 1);
-      arg = arg.substr(0, eq);
-      has_inline = true;
-    }
-    const OptionSpec* found = nullptr;
-    for (const OptionSpec& o : options_) {
-      if (o.name == arg || (!o.short_name.empty() && o.short_name == arg)) found = &o;
-    }
-    if (found == nullptr) throw UsageError("unknown option " + arg);
-    if (found->name == "--help") {
-      std::cout << help();
-      return false;
-    }
-    std::string value;
-    if (!found->value_name.empty()) {
-      if (has_inline) {
-        value = inline_value;
-      } else if (i + 1 < arguments.size()) {
-        value = arguments[++i];
-      } else {
-        throw UsageError(found->name + " needs a value (" + found->value_name + ")");
-      }
-    } else if (has_inline) {
-      throw UsageError(found->name + " takes no value");
-    }
-    if (!found->repeatable && given(found->name)) throw UsageError(found->name + " given twice");
-    given_.emplace_back(found->name, value);
   }
   if (positionals_.size() < min_positionals_ || positionals_.size() > max_positionals_) {
     throw UsageError(

@@ -21,9 +21,10 @@ struct OptionSpec {
   bool repeatable = false;
 };
 
-// A small command-line parser: `--name value`, `--name=value`, flags, short aliases, positional
-// arguments, and --help. Unknown options, missing values and wrong positional counts throw
-// UsageError.
+// A command's options as a table (name, value, help, default), parsed by CLI11: `--name value`,
+// `--name=value`, flags, short aliases, positional arguments and --help, whose text is written
+// from the table. Unknown options, missing values, repeats of a non-repeatable option and wrong
+// positional counts throw UsageError.
 class Arguments {
  public:
   Arguments(std::string usage, std::string description, std::vector<OptionSpec> options,

@@ -66,10 +66,17 @@ TEST(Cli, BadCommandLinesExitWithTwoAndSayWhy) {
   EXPECT_NE(r.err.find("expected 1 argument(s), got 0"), std::string::npos) << r.err;
   r = birp(dir, "fit demos.csv -o m.birp --bogus");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("unknown option --bogus"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("The following argument was not expected: --bogus"), std::string::npos)
+      << r.err;
   r = birp(dir, "synth bezier2d -o d.csv --demos");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--demos needs a value"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--demos: 1 required N missing"), std::string::npos) << r.err;
+  r = birp(dir, "fk --q ready --arm left --arm right");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--arm: At Most 1 required but received 2"), std::string::npos) << r.err;
+  r = birp(dir, "fk --q ready --json=0");  // a flag takes no value
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out, "");
   r = birp(dir, "synth bezier2d -o d.csv --demos 3");  // the paper's set is fixed
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--demos is for pouring and box"), std::string::npos) << r.err;
