@@ -1,4 +1,4 @@
-# CLI11 and toml++ are header-only libraries of the build machine (Debian's libcli11-dev and
+# CLI11, toml++ and nlohmann-json are header-only libraries of the build machine (Debian's libcli11-dev and
 # libtomlplusplus-dev). A cross build must not search the build machine's /usr/include (its C
 # library would shadow the target's), so each is reached through a directory that links to its
 # own folder only. toml++ is used header-only (Debian's CMake package would link its x86 .so).
@@ -16,5 +16,6 @@ endfunction()
 
 birp_host_header_library(birp_cli11 CLI CLI/CLI.hpp libcli11-dev)
 birp_host_header_library(birp_tomlplusplus toml++ toml++/toml.h libtomlplusplus-dev)
+birp_host_header_library(birp_nlohmann_json nlohmann nlohmann/json.hpp nlohmann-json3-dev)
 # Status-style results (toml::parse_result) instead of exceptions, like the rest of the runtime.
 target_compile_definitions(birp_tomlplusplus INTERFACE TOML_HEADER_ONLY=1 TOML_EXCEPTIONS=0)

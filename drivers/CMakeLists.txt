@@ -25,8 +25,10 @@ target_compile_features(birp_drivers_core PUBLIC cxx_std_20)
 
 add_library(birp_drivers STATIC
   src/bcm_sync_producer.cpp
+  src/bounded_file.cpp
   src/monotonic_clock.cpp
-  src/socket_can_bus.cpp)
+  src/socket_can_bus.cpp
+  src/stop_request.cpp)
 add_library(birp::drivers ALIAS birp_drivers)
 target_link_libraries(birp_drivers PUBLIC birp_drivers_core PRIVATE $<BUILD_INTERFACE:birp_warnings>)
 set_target_properties(birp_drivers PROPERTIES EXPORT_NAME drivers)

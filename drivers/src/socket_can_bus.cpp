@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <drivers/monotonic_clock.hpp>
@@ -229,6 +230,15 @@ Status SocketCanBus::set_filters(std::span<const CanFilter> filters) {
     return Status::IoError;
   }
   return Status::Ok;
+}
+
+bool open_or_report(SocketCanBus& bus, const char* interface, bool fd) {
+  SocketCanOptions options;
+  options.fd = fd;
+  if (is_ok(bus.open(interface, options))) return true;
+  std::fprintf(stderr, "error: cannot open CAN interface %s%s: %s\n", interface,
+               fd ? " for CAN FD" : "", std::strerror(bus.last_errno()));
+  return false;
 }
 
 }  // namespace birp::drivers

@@ -1,5 +1,5 @@
 # The drivers' programs: the simulated CURI arm and the leader-pose streamer.
-add_library(birp_drivers_tool_support STATIC bounded_file.cpp joint_limits_csv.cpp tool_support.cpp
+add_library(birp_drivers_tool_support STATIC joint_limits_csv.cpp tool_support.cpp
                                           trajectory_csv.cpp)
 target_include_directories(birp_drivers_tool_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(birp_drivers_tool_support PUBLIC birp_drivers birp_cli11 PRIVATE birp_warnings)

@@ -2,6 +2,8 @@
 #include <cstdio>
 #include <drivers/leader_pose.hpp>
 #include <drivers/monotonic_clock.hpp>
+#include <drivers/socket_can_bus.hpp>
+#include <drivers/stop_request.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -81,14 +83,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   SocketCanBus bus;
-  if (!tools::open_bus(bus, o.interface.c_str(), o.fd)) return 1;
-  tools::install_stop_handlers();
+  if (!open_or_report(bus, o.interface.c_str(), o.fd)) return 1;
+  install_stop_handlers();
   const double span = samples.back().time - samples.front().time;
   const auto period_ns = static_cast<std::int64_t>(1e9 / o.rate);
   const std::int64_t start = monotonic_now_ns();
   std::uint64_t sent = 0;
   std::uint64_t failed = 0;
-  for (std::uint64_t k = 0; tools::g_stop_requested == 0 && (o.count == 0 || k < o.count); ++k) {
+  for (std::uint64_t k = 0; !stop_requested() && (o.count == 0 || k < o.count); ++k) {
     double t = static_cast<double>(k) / o.rate;
     if (t > span && !o.loop) break;
     if (o.loop && span > 0.0) t -= span * static_cast<double>(static_cast<std::uint64_t>(t / span));

@@ -6,6 +6,8 @@
 #include <drivers/cob_id.hpp>
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/simulated_arm.hpp>
+#include <drivers/socket_can_bus.hpp>
+#include <drivers/stop_request.hpp>
 #include <drivers/system_integer.hpp>
 #include <string>
 #include <string_view>
@@ -117,8 +119,8 @@ int main(int argc, char** argv) {
     }
   }
   SocketCanBus bus;
-  if (!tools::open_bus(bus, interface.c_str(), fd)) return 1;
-  tools::install_stop_handlers();
+  if (!open_or_report(bus, interface.c_str(), fd)) return 1;
+  install_stop_handlers();
   SimulatedArm arm(bus);
   const std::int64_t start = monotonic_now_ns();
   if (!is_ok(arm.power_on(config, start))) {
@@ -127,7 +129,7 @@ int main(int argc, char** argv) {
   }
   const auto end = static_cast<std::int64_t>(duration * 1e9);
   CanFrame frame;
-  while (tools::g_stop_requested == 0 && (end == 0 || monotonic_now_ns() - start < end)) {
+  while (!stop_requested() && (end == 0 || monotonic_now_ns() - start < end)) {
     const Status received = bus.receive(frame, 1000);
     const std::int64_t now = monotonic_now_ns();
     if (is_ok(received)) arm.on_frame(frame, now);

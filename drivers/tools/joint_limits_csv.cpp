@@ -1,10 +1,10 @@
 #include "joint_limits_csv.hpp"
 
 #include <array>
+#include <drivers/bounded_file.hpp>
 #include <span>
 #include <sstream>
 
-#include "bounded_file.hpp"
 #include "tool_support.hpp"
 
 namespace birp::drivers::tools {

@@ -7,19 +7,6 @@
 
 namespace birp::drivers::tools {
 
-volatile std::sig_atomic_t g_stop_requested = 0;
-
-namespace {
-void request_stop(int /*signal*/) {
-  g_stop_requested = 1;
-}
-}  // namespace
-
-void install_stop_handlers() {
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-}
-
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, const char* usage) {
   app.set_help_flag();
   bool help = false;
@@ -37,15 +24,6 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv, cons
     return 0;
   }
   return std::nullopt;
-}
-
-bool open_bus(SocketCanBus& bus, const char* interface, bool fd) {
-  SocketCanOptions options;
-  options.fd = fd;
-  if (is_ok(bus.open(interface, options))) return true;
-  std::fprintf(stderr, "error: cannot open CAN interface %s%s: %s\n", interface,
-               fd ? " for CAN FD" : "", std::strerror(bus.last_errno()));
-  return false;
 }
 
 bool parse_double(std::string_view text, double& value) {

@@ -1,26 +1,17 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <csignal>
 #include <cstdint>
-#include <drivers/socket_can_bus.hpp>
 #include <optional>
 #include <span>
 #include <string_view>
 
 namespace birp::drivers::tools {
 
-// Set by SIGINT / SIGTERM once install_stop_handlers() ran: the tools' loops end cleanly.
-extern volatile std::sig_atomic_t g_stop_requested;
-void install_stop_handlers();
-
 // Parses a program's command line (CLI11), with `usage` as its help (--help, -h). Empty to go
 // on; else the exit status: 0 after printing the help, 2 after saying what is wrong on stderr.
 [[nodiscard]] std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv,
                                                     const char* usage);
-
-// Opens the interface or prints why (with the errno text) and returns false.
-[[nodiscard]] bool open_bus(SocketCanBus& bus, const char* interface, bool fd);
 
 // Whole-string number parsing for options and files: false on anything but a number.
 [[nodiscard]] bool parse_double(std::string_view text, double& value);

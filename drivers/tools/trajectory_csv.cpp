@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <drivers/bounded_file.hpp>
 #include <sstream>
 
-#include "bounded_file.hpp"
 #include "tool_support.hpp"
 
 namespace birp::drivers::tools {

@@ -1,18 +1,18 @@
 // birp-runtime: the robot loop (docs/runtime.md). Validates everything before touching a bus,
 // then brings the follower arm up, controls it every period and shuts down in order.
-#include <bounded_file.hpp>
 #include <cstdio>
+#include <drivers/bounded_file.hpp>
 #include <drivers/bus_load.hpp>
 #include <drivers/leader_pose.hpp>
 #include <drivers/monotonic_clock.hpp>
 #include <drivers/socket_can_bus.hpp>
+#include <drivers/stop_request.hpp>
 #include <linux/can.h>
 #include <memory>
 #include <runtime/robot_loop.hpp>
 #include <runtime/run_outcome.hpp>
 #include <string>
 #include <string_view>
-#include <tool_support.hpp>
 #include <vector>
 
 #include "cycle_log_csv.hpp"
@@ -41,7 +41,7 @@ constexpr std::size_t kMaxModelBytes = std::size_t{1} << 20U;
 bool read_model_file(const std::string& path, std::vector<std::byte>& bytes) {
   std::string text;
   std::string error;
-  if (!drivers::tools::read_bounded_file(path.c_str(), kMaxModelBytes, text, error)) {
+  if (!drivers::read_bounded_file(path.c_str(), kMaxModelBytes, text, error)) {
     std::fprintf(stderr, "error: cannot read the model blob: %s\n", error.c_str());
     return false;
   }
@@ -97,18 +97,6 @@ bool task_covers_model(const CuriController& controller, const RuntimeOptions& o
   return ok;
 }
 
-TaskParameters<double, 3> task_from(const RuntimeOptions& o) {
-  TaskParameters<double, 3> task;
-  for (const Arm a : {Arm::Left, Arm::Right}) {
-    if (o.start[index(a)]) task.start[index(a)] = TaskFrame<double, 3>::at(*o.start[index(a)]);
-    if (o.end[index(a)]) task.end[index(a)] = TaskFrame<double, 3>::at(*o.end[index(a)]);
-  }
-  for (std::size_t i = 0; i < o.objects.size(); ++i)
-    task.objects[i] = TaskFrame<double, 3>::at(o.objects[i]);
-  task.object_count = o.objects.size();
-  return task;
-}
-
 // Validates the blob and binds the follower's model to the task: nothing has touched a bus yet.
 bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
   std::vector<std::byte> blob;
@@ -144,7 +132,7 @@ bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
                  o.model.c_str(), to_string(r.status), r.offset, r.field);
     return false;
   }
-  const BlobReport report = controller.configure(blob, task_from(o), config, chains);
+  const BlobReport report = controller.configure(blob, task_parameters(o), config, chains);
   if (!is_ok(report.status)) {
     std::fprintf(stderr, "error: the model does not fit this task or configuration: %s (%s)\n",
                  to_string(report.status), report.field);
@@ -263,7 +251,7 @@ void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t
 
 // Both leader formats are received (CAN_RAW_FD_FRAMES); an FD leader needs the FD MTU as well.
 bool open_leader_bus(drivers::SocketCanBus& bus, const RuntimeOptions& o) {
-  if (!drivers::tools::open_bus(bus, o.leader_bus.c_str(), true)) return false;
+  if (!drivers::open_or_report(bus, o.leader_bus.c_str(), true)) return false;
   int mtu = 0;
   if (o.leader_format == drivers::FrameFormat::Fd &&
       (!is_ok(bus.interface_mtu(mtu)) || mtu != CANFD_MTU)) {
@@ -294,10 +282,10 @@ int run(const RuntimeOptions& o) {
   std::vector<CycleRecord> log(o.log.empty() ? 0 : static_cast<std::size_t>(logged_s * rate));
   drivers::SocketCanBus arm_bus;
   drivers::SocketCanBus leader_bus;
-  if (!drivers::tools::open_bus(arm_bus, o.follower_bus.c_str(), false)) return kExitFault;
+  if (!drivers::open_or_report(arm_bus, o.follower_bus.c_str(), false)) return kExitFault;
   if (!open_leader_bus(leader_bus, o)) return leader_bus.is_open() ? kExitBadInput : kExitFault;
   if (o.realtime) (void)app::enter_realtime(o.priority);
-  drivers::tools::install_stop_handlers();
+  drivers::install_stop_handlers();
 
   auto loop =
       std::make_unique<RobotLoop>(*controller, arm_bus, leader_bus, drivers::monotonic_now_ns);
@@ -321,7 +309,7 @@ int run(const RuntimeOptions& o) {
                          1e-9 * static_cast<double>(now - control_start) >= o.duration_s;
     const bool finished = o.until_finished && loop->statistics().count(CycleStatus::Finished) > 0;
     if (cause == StopCause::None) {
-      if (drivers::tools::g_stop_requested != 0) cause = StopCause::Signal;
+      if (drivers::stop_requested()) cause = StopCause::Signal;
       if (elapsed) cause = StopCause::Duration;
       if (finished) cause = StopCause::Finished;
       if (timed_out) cause = StopCause::BringUpTimeout;

@@ -1,10 +1,12 @@
 #include "runtime_config.hpp"
 
-#include <bounded_file.hpp>
 #include <cmath>
+#include <drivers/bounded_file.hpp>
 #include <filesystem>
 #include <string_view>
 #include <toml++/toml.h>
+
+#include "task_file.hpp"
 
 namespace birp::runtime::app {
 
@@ -114,18 +116,51 @@ class ConfigReader {
     }
   }
 
-  [[nodiscard]] bool vector3(const toml::node& node, const std::string& key, Vec<double, 3>& out) {
+  // An array of N numbers (positions within 1 km of the origin).
+  template <int N>
+  [[nodiscard]] bool numbers(const toml::node& node, const std::string& key, Vec<double, N>& out) {
     const auto* array = node.as_array();
-    if (array == nullptr || array->size() != 3) {
-      fail(node.source(), key, "must be an array of 3 numbers (x, y, z in m)");
+    if (array == nullptr || array->size() != static_cast<std::size_t>(N)) {
+      fail(node.source(), key, "must be an array of " + std::to_string(N) + " numbers");
       return false;
     }
-    for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < array->size(); ++i) {
       double value = 0.0;
       if (!number((*array)[i], key, {-1e3, 1e3}, false, value)) return false;
       out[static_cast<int>(i)] = value;
     }
     return true;
+  }
+
+  [[nodiscard]] bool vector3(const toml::node& node, const std::string& key, Vec<double, 3>& out) {
+    if (const auto* array = node.as_array(); array == nullptr || array->size() != 3) {
+      fail(node.source(), key, "must be an array of 3 numbers (x, y, z in m)");
+      return false;
+    }
+    return numbers(node, key, out);
+  }
+
+  // [x, y, z] or [x, y, z, qx, qy, qz, qw].
+  [[nodiscard]] bool object(const toml::node& node, const std::string& key, ObjectFrame& out) {
+    const auto* array = node.as_array();
+    if (array != nullptr && array->size() == 7) {
+      Vec<double, 7> v;
+      if (!numbers(node, key, v)) return false;
+      const Vec<double, 4> q = v.tail<4>();
+      if (!is_unit_quaternion(q)) {
+        fail(node.source(), key, "its quaternion [qx, qy, qz, qw] is not a unit one");
+        return false;
+      }
+      out.position = v.head<3>();
+      out.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+      return true;
+    }
+    if (array == nullptr || array->size() != 3) {
+      fail(node.source(), key, "must be [x, y, z] or [x, y, z, qx, qy, qz, qw] (m)");
+      return false;
+    }
+    out.orientation = Eigen::Quaterniond::Identity();
+    return numbers(node, key, out.position);
   }
 
  private:
@@ -136,7 +171,13 @@ class ConfigReader {
 constexpr Range kAnyPositive{1e-9, 1e12};
 
 void read_task(ConfigReader& r, const toml::table& task, RuntimeOptions& o) {
-  r.only(task, "task.", {"start_left", "start_right", "end_left", "end_right", "objects"});
+  r.only(task, "task.", {"file", "start_left", "start_right", "end_left", "end_right", "objects"});
+  // The task file first, so that the frames given beside it replace its own.
+  std::string file;
+  r.path(task, "task.", "file", file);
+  if (std::string error; !file.empty() && !read_task_file(file, o, error)) {
+    r.fail(task.get("file")->source(), "task.file", error);
+  }
   const std::array<std::pair<std::string_view, std::optional<Vec<double, 3>>*>, 4> frames{
       {{"start_left", &o.start[index(Arm::Left)]},
        {"start_right", &o.start[index(Arm::Right)]},
@@ -158,9 +199,9 @@ void read_task(ConfigReader& r, const toml::table& task, RuntimeOptions& o) {
   }
   o.objects.clear();
   for (std::size_t i = 0; i < objects->size(); ++i) {
-    Vec<double, 3> v;
-    if (!r.vector3((*objects)[i], "task.objects[" + std::to_string(i) + "]", v)) return;
-    o.objects.push_back(v);
+    ObjectFrame object;
+    if (!r.object((*objects)[i], "task.objects[" + std::to_string(i) + "]", object)) return;
+    o.objects.push_back(object);
   }
 }
 
@@ -209,7 +250,7 @@ void read_joints(ConfigReader& r, const toml::node& node, RuntimeOptions& o) {
 
 bool read_runtime_config(const std::string& path, RuntimeOptions& o, std::string& error) {
   std::string text;
-  if (!drivers::tools::read_bounded_file(path.c_str(), kMaxConfigBytes, text, error)) {
+  if (!drivers::read_bounded_file(path.c_str(), kMaxConfigBytes, text, error)) {
     error = "cannot read the configuration: " + error;
     return false;
   }

@@ -1,11 +1,12 @@
 #include "runtime_options.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "runtime_config.hpp"
-#include "tool_support.hpp"
+#include "task_file.hpp"
 
 namespace birp::runtime::app {
 
@@ -25,14 +26,17 @@ model blob, task, a bus configuration that does not fit, an FD leader on a class
 Settings come from the configuration file (--config, TOML; docs/runtime.md), then from the
 command line over it: every option below but --config and --check has a key of the same name
 there (dashes as underscores; --no-realtime is `realtime = false`; MODEL.birp is `model`), the
-task frames go in a [task] table, the drives' node IDs, scaling and limits in seven [[joints]]
+task frames go in a [task] table (--task is its `file`), the drives' node IDs, scaling and limits in seven [[joints]]
 tables. MODEL.birp, the buses and --arm are required
 from one or the other.
 
 Task frames (robot frame, m; those the follower's model uses are required):
+  --task FILE.json     a task file as birp fit and birp generate write it (all of its frames;
+                       the options below replace what it says)
   --start-left X,Y,Z   --start-right X,Y,Z   the hands' start frames
   --end-left X,Y,Z     --end-right X,Y,Z     the hands' end frames
-  --object X,Y,Z       an object frame, repeatable, in the model's object order
+  --object X,Y,Z[,QX,QY,QZ,QW]  an object frame, turned by the unit quaternion if one is
+                       given; repeatable, in the model's object order
 
 Options:
   --config FILE             read the settings from FILE first
@@ -62,13 +66,39 @@ Options:
 
 namespace {
 
+// "A,B,C" into numbers by CLI11's own conversion; empty unless every field is a finite number.
+std::vector<double> numbers(const std::string& text) {
+  std::vector<double> out;
+  for (const std::string& field : CLI::detail::split(text, ',')) {
+    double v = 0.0;
+    if (!CLI::detail::lexical_cast(CLI::detail::trim_copy(field), v) || !std::isfinite(v))
+      return {};
+    out.push_back(v);
+  }
+  return out;
+}
+
 // "X,Y,Z" into a position, for CLI11 (which reports the option's name with the message).
 Vec<double, 3> parse_position(const std::string& text) {
-  std::array<double, 3> v{};
-  if (!drivers::tools::parse_csv_numbers(text, v)) {
-    throw CLI::ValidationError("'" + text + "' is not X,Y,Z (three numbers in m)");
-  }
+  const std::vector<double> v = numbers(text);
+  if (v.size() != 3) throw CLI::ValidationError("'" + text + "' is not X,Y,Z (three numbers in m)");
   return {v[0], v[1], v[2]};
+}
+
+// "X,Y,Z" or "X,Y,Z,QX,QY,QZ,QW".
+ObjectFrame parse_object(const std::string& text) {
+  const std::vector<double> v = numbers(text);
+  ObjectFrame object;
+  if (v.size() == 3) {
+    object.position = {v[0], v[1], v[2]};
+  } else if (v.size() == 7 && is_unit_quaternion({v[3], v[4], v[5], v[6]})) {
+    object.position = {v[0], v[1], v[2]};
+    object.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized();
+  } else {
+    throw CLI::ValidationError("'" + text +
+                               "' is not X,Y,Z or X,Y,Z,QX,QY,QZ,QW (m, and a unit quaternion)");
+  }
+  return object;
 }
 
 // Integral ranges as integers, so that the message reads "not in range 1 to 100".
@@ -88,14 +118,18 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   bool help = false;
   app.add_flag("--help,-h", help);
-  std::string config_error;
+  std::string file_error;
   // Defined first: CLI11 applies options in the order they are defined, so every other option
   // lands over what the file said.
   app.add_option("--config", o.config)
       ->multi_option_policy(CLI::MultiOptionPolicy::Throw)  // one file, not a merge of several
       ->each([&](const std::string& path) {
-        if (!read_runtime_config(path, o, config_error)) throw CLI::ValidationError(config_error);
+        if (!read_runtime_config(path, o, file_error)) throw CLI::ValidationError(file_error);
       });
+  // Before the frames: those given on the command line replace the file's.
+  app.add_option("--task")->each([&](const std::string& path) {
+    if (!read_task_file(path, o, file_error)) throw CLI::ValidationError(file_error);
+  });
   app.add_option("model", o.model);
   app.add_option("--follower-bus", o.follower_bus);
   app.add_option("--leader-bus", o.leader_bus);
@@ -116,7 +150,7 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
       ->each([&](const std::string& text) {
         if (!objects_given) o.objects.clear();  // the command line's list replaces the file's
         objects_given = true;
-        o.objects.push_back(parse_position(text));
+        o.objects.push_back(parse_object(text));
       });
   std::int64_t cycle_us = 0;
   app.add_option("--cycle-us", cycle_us)->check(range(kCycleUs));
@@ -143,7 +177,7 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (help) return ParseResult::Help;
-    std::fprintf(stderr, "error: %s\n", config_error.empty() ? e.what() : config_error.c_str());
+    std::fprintf(stderr, "error: %s\n", file_error.empty() ? e.what() : file_error.c_str());
     return ParseResult::BadInput;
   }
   if (help) return ParseResult::Help;
@@ -159,6 +193,19 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
     return ParseResult::BadInput;
   }
   return ParseResult::Run;
+}
+
+TaskParameters<double, 3> task_parameters(const RuntimeOptions& o) {
+  TaskParameters<double, 3> task;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (o.start[index(a)]) task.start[index(a)] = TaskFrame<double, 3>::at(*o.start[index(a)]);
+    if (o.end[index(a)]) task.end[index(a)] = TaskFrame<double, 3>::at(*o.end[index(a)]);
+  }
+  task.object_count = std::min<std::size_t>(o.objects.size(), task.objects.size());
+  for (std::size_t i = 0; i < task.object_count; ++i)
+    task.objects[i] = TaskFrame<double, 3>::fixed(o.objects[i].orientation.toRotationMatrix(),
+                                                  o.objects[i].position);
+  return task;
 }
 
 }  // namespace birp::runtime::app

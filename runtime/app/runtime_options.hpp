@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <drivers/bus_load.hpp>
 #include <drivers/joint_scaling.hpp>
@@ -8,9 +9,12 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include <birp/bimanual_model.hpp>
 #include <birp/curi_arms.hpp>
 #include <birp/linear_algebra.hpp>
+#include <birp/task_parameters.hpp>
 
 namespace birp::runtime::app {
 
@@ -27,6 +31,18 @@ inline constexpr Range kHeartbeatMs{1, 60'000};
 inline constexpr Range kFeedbackMissLimit{1, 100'000};
 inline constexpr Range kPriority{1, 99};
 inline constexpr Range kNodeId{1, 127};
+
+// An object frame of the task: where the object is, and how it is turned (robot frame).
+struct ObjectFrame {
+  Vec<double, 3> position = Vec<double, 3>::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+// A task's quaternion (x, y, z, w) is taken when its norm is 1 within this; it is normalised.
+inline constexpr double kUnitQuaternionTolerance = 1e-3;
+[[nodiscard]] inline bool is_unit_quaternion(const Vec<double, 4>& q) {
+  return std::abs(q.norm() - 1.0) <= kUnitQuaternionTolerance;
+}
 
 // One drive of the follower arm as the configuration file describes it; without a [[joints]]
 // list the runtime uses CURI's documented default map (drivers::curi_arm_config) and the joint
@@ -48,7 +64,7 @@ struct RuntimeOptions {
   std::optional<Arm> follower;
   std::array<std::optional<Vec<double, 3>>, 2> start{};  // indexed by index(Arm)
   std::array<std::optional<Vec<double, 3>>, 2> end{};
-  std::vector<Vec<double, 3>> objects;
+  std::vector<ObjectFrame> objects;
   std::optional<std::array<JointSettings, curi::kArmJoints>> joints;
   std::int64_t cycle_ns = 4'000'000;
   std::size_t horizon = 50;
@@ -77,5 +93,11 @@ enum class ParseResult : std::uint8_t { Run, Help, BadInput };
 // reason on stderr (naming the option, or the file, line and key).
 [[nodiscard]] ParseResult parse_runtime_options(int argc, const char* const* argv,
                                                 RuntimeOptions& options);
+
+// The task frames as the controller takes them: hands' frames at their positions, object frames
+// turned by their orientations (as offline's, docs/method-notes.md); frames not given stay at
+// the origin (birp-runtime refuses a task without the frames its model uses), objects beyond
+// the capacity are left out (birp-runtime refuses them first).
+[[nodiscard]] TaskParameters<double, 3> task_parameters(const RuntimeOptions& options);
 
 }  // namespace birp::runtime::app

@@ -1,7 +1,8 @@
 # Across the layers in one process: models fitted by offline/, run by runtime/.
 file(GLOB INTEGRATION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(integration_tests ${INTEGRATION_TEST_SOURCES})
-target_link_libraries(integration_tests PRIVATE birp_offline birp::runtime birp_test_support
+target_link_libraries(integration_tests PRIVATE birp_offline birp::runtime birp_runtime_options
+                                                birp_test_support
                                                 GTest::gtest_main birp_warnings)
 gtest_discover_tests(integration_tests
   PROPERTIES LABELS integration

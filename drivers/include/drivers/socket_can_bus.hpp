@@ -57,4 +57,7 @@ class SocketCanBus final : public CanBus {
 // passive, warning, or back to error active (restarted, or the controller says so).
 [[nodiscard]] BusState bus_state_after(BusState current, const CanFrame& error_frame);
 
+// For programs: opens the interface, or says on stderr why not (the errno text) and returns false.
+[[nodiscard]] bool open_or_report(SocketCanBus& bus, const char* interface, bool fd);
+
 }  // namespace birp::drivers

@@ -1,12 +1,11 @@
-#include "bounded_file.hpp"
-
 #include <cstdio>
+#include <drivers/bounded_file.hpp>
 #include <string>
 #include <sys/stat.h>
 
 #include <gtest/gtest.h>
 
-namespace birp::drivers::tools {
+namespace birp::drivers {
 namespace {
 
 std::string write_file(const std::string& name, const std::string& text) {
@@ -66,4 +65,4 @@ TEST(BoundedFile, AFileLargerThanItsStatedSizeIsReadToTheBoundAndNoFurther) {
 }
 
 }  // namespace
-}  // namespace birp::drivers::tools
+}  // namespace birp::drivers

@@ -7,6 +7,7 @@
 #include <runtime_options.hpp>
 #include <sstream>
 #include <sys/wait.h>
+#include <task_file.hpp>
 #include <temp_dir.hpp>
 
 #include <gtest/gtest.h>
@@ -89,7 +90,7 @@ leader_bus = "can1"
 horizon = 30
 [task]
 start_left = [0.5, 0.3, 1.0]
-objects = [[0.7, 0.0, 0.9], [0.6, 0.1, 0.9]]
+objects = [[0.7, 0.0, 0.9], [0.6, 0.1, 0.9, 0.0, 0.0, 0.6, 0.8]]
 )");
   RuntimeOptions o;
   ASSERT_EQ(
@@ -104,7 +105,8 @@ objects = [[0.7, 0.0, 0.9], [0.6, 0.1, 0.9]]
   ASSERT_TRUE(o.start[index(Arm::Left)].has_value());
   EXPECT_EQ(*o.start[index(Arm::Left)], (Vec<double, 3>(0.5, 0.3, 1.0)));
   ASSERT_EQ(o.objects.size(), 1U);  // the command line's list replaces the file's
-  EXPECT_EQ(o.objects[0], (Vec<double, 3>(1, 2, 3)));
+  EXPECT_EQ(o.objects[0].position, (Vec<double, 3>(1, 2, 3)));
+  EXPECT_TRUE(o.objects[0].orientation.isApprox(Eigen::Quaterniond::Identity()));
   EXPECT_FALSE(o.joints.has_value());
   EXPECT_EQ(o.config, config);
 
@@ -128,7 +130,81 @@ objects = [[0.7, 0.0, 0.9], [0.6, 0.1, 0.9]]
   RuntimeOptions without;
   ASSERT_EQ(parse({"--config", config}, without), ParseResult::Run);
   EXPECT_EQ(without.horizon, 30U);
-  EXPECT_EQ(without.objects.size(), 2U);
+  ASSERT_EQ(without.objects.size(), 2U);
+  EXPECT_EQ(without.objects[1].position, (Vec<double, 3>(0.6, 0.1, 0.9)));
+  EXPECT_TRUE(without.objects[1].orientation.isApprox(Eigen::Quaterniond(0.8, 0, 0, 0.6)));
+}
+
+// A task file as birp fit writes it, from the configuration's [task] or from --task; the frames
+// given beside it replace its own.
+TEST(RuntimeConfig, ATaskFileGivesTheFramesAndTheOthersReplaceThem) {
+  const TempDir dir;
+  constexpr const char* kRequired =
+      "model = \"m.birp\"\narm = \"left\"\nfollower_bus = \"a\"\nleader_bus = \"b\"\n";
+  const std::string required = write(dir, "required.toml", kRequired);
+  write(dir, "pour.task.json", R"({"dimension": 3,
+ "start": {"left": [0.62, 0.25, 1.05], "right": [0.62, -0.25, 1.05]},
+ "end": {"left": [0.8, 0.15, 1.15], "right": [0.8, -0.15, 1.15]},
+ "objects": [{"name": "cup", "position": [0.75, 0.0, 0.95], "orientation": [0, 0, 0.6, 0.8]},
+             {"name": "cup@end", "position": [0.7, 0.1, 0.9]}]})");
+  const std::string config = write(
+      dir, "robot.toml",
+      std::string(kRequired) + "[task]\nfile = \"pour.task.json\"\nend_right = [0.9, 0.0, 1.0]\n");
+  RuntimeOptions o;
+  ASSERT_EQ(parse({"--config", config, "--start-left", "0.5,0.2,1.0"}, o), ParseResult::Run);
+  EXPECT_EQ(*o.start[index(Arm::Left)], (Vec<double, 3>(0.5, 0.2, 1.0)));  // the command line's
+  EXPECT_EQ(*o.start[index(Arm::Right)], (Vec<double, 3>(0.62, -0.25, 1.05)));
+  EXPECT_EQ(*o.end[index(Arm::Left)], (Vec<double, 3>(0.8, 0.15, 1.15)));
+  EXPECT_EQ(*o.end[index(Arm::Right)], (Vec<double, 3>(0.9, 0.0, 1.0)));  // the file's [task]
+  ASSERT_EQ(o.objects.size(), 2U);
+  EXPECT_EQ(o.objects[0].position, (Vec<double, 3>(0.75, 0.0, 0.95)));
+  EXPECT_TRUE(o.objects[0].orientation.isApprox(Eigen::Quaterniond(0.8, 0, 0, 0.6)));
+  EXPECT_TRUE(o.objects[1].orientation.isApprox(Eigen::Quaterniond::Identity()));
+
+  RuntimeOptions from_option;
+  ASSERT_EQ(parse({"--config", required, "--task", (dir / "pour.task.json").string(), "--object",
+                   "1,2,3"},
+                  from_option),
+            ParseResult::Run);
+  EXPECT_EQ(*from_option.end[index(Arm::Right)], (Vec<double, 3>(0.8, -0.15, 1.15)));
+  ASSERT_EQ(from_option.objects.size(), 1U);  // --object replaces the file's list
+  EXPECT_EQ(from_option.objects[0].position, (Vec<double, 3>(1, 2, 3)));
+
+  const std::string hands = R"("start": {"left": [0, 0, 1], "right": [0, 0, 1]},
+ "end": {"left": [0, 0, 1], "right": [0, 0, 1]})";
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"{\"dimension\": 3,", "not JSON"},
+      {"{\"dimension\": 2, " + hands + "}",
+       "dimension: the runtime runs 3-D models, this task is 2-D"},
+      {"{\"dimension\": 3}", "start: is missing"},
+      {R"({"dimension": 3, "start": {"left": [0, 0, 1]}, "end": {}})", "start.right: is missing"},
+      {R"({"dimension": 3, "start": {"left": [0, 0], "right": [0, 0, 1]}})",
+       "start.left: must be an array of 3 numbers"},
+      {"{\"dimension\": 3, " + hands + R"(, "objects": [{"position": [1, 2, 1e999]}]})",
+       "not JSON: [json.exception.out_of_range.406] number overflow"},
+      {"{\"dimension\": 3, " + hands + R"(, "objects": [{"position": [1, 2, "3"]}]})",
+       "objects[0].position: must be an array of 3 finite numbers"},
+      {"{\"dimension\": 3, " + hands + R"(, "objects": [{"name": "cup"}]})",
+       "objects[0].position: is missing"},
+      {"{\"dimension\": 3, " + hands +
+           R"(, "objects": [{"position": [1, 2, 3], "orientation": [0, 0, 0, 2]}]})",
+       "objects[0].orientation: is not a unit quaternion"},
+      {"{\"dimension\": 3, " + hands + R"(, "objects": {"cup": 1}})", "objects: must be an array"}};
+  for (const auto& [text, message] : bad) {
+    const std::string path = write(dir, "bad.task.json", text);
+    RuntimeOptions r;
+    EXPECT_EQ(parse({"--config", required, "--task", path}, r), ParseResult::BadInput) << text;
+    std::string error;
+    EXPECT_FALSE(read_task_file(path, r, error));
+    EXPECT_NE(error.find(path + ": " + message), std::string::npos) << text << "\n-> " << error;
+  }
+  const std::string missing = write(dir, "missing.toml", "[task]\nfile = \"nowhere.json\"\n");
+  std::string error;
+  RuntimeOptions r;
+  EXPECT_FALSE(read_runtime_config(missing, r, error));
+  EXPECT_NE(error.find(missing + ":2:8: task.file: cannot read the task: cannot open"),
+            std::string::npos)
+      << error;
 }
 
 // Every refusal names the file, the line and the key.
@@ -170,6 +246,10 @@ TEST(RuntimeConfig, BadFilesAreRefusedNamingFileLineAndKey) {
       {"[task]\nstart_lefft = [1, 2, 3]\n", ":2:1: task.start_lefft: unknown key"},
       {"[task]\nobjects = [[1, 2, 3], [1, nan, 3]]\n",
        ":2:27: task.objects[1]: must be a finite number"},
+      {"[task]\nobjects = [[1, 2, 3, 0, 0, 0, 2]]\n",
+       ":2:12: task.objects[0]: its quaternion [qx, qy, qz, qw] is not a unit one"},
+      {"[task]\nobjects = [[1, 2, 3, 0]]\n",
+       ":2:12: task.objects[0]: must be [x, y, z] or [x, y, z, qx, qy, qz, qw] (m)"},
       {"[[joints]]\nnode_id = 1\n", ":1:1: joints: must be 7 [[joints]] tables"},
       {joints("", "") + "[[joints]]\nnode_id = 8\n", ":1:1: joints: must be 7"},
       {joints("node_id", "0"), ":2:11: joints[0].node_id: 0 is outside [1, 127]"},
@@ -213,6 +293,8 @@ TEST(RuntimeOptions, BadCommandLinesAreRefusedNamingTheOption) {
                                                   {"--cycle-us", "2000.5"},
                                                   {"--start-left", "1,2"},
                                                   {"--object", "1,nan,3"},
+                                                  {"--object", "1,2,3,0,0,0,2"},
+                                                  {"--task", "missing.task.json"},
                                                   {"--bogus"},
                                                   {"--bitrate", "fast"},
                                                   {"--priority", "100"},
@@ -268,6 +350,20 @@ TEST(RuntimeOptions, TheProgramRefusesABadConfigurationBeforeTheBus) {
                 "[task]\nstart_left = [0.6, 0.2, 1.0]\nend_left = [0.7, 0.1, 1.1]\n");
   EXPECT_EQ(run("--config '" + good + "' --check"), 0) << read(out);
   EXPECT_EQ(run("--config '" + good + "'"), 1) << read(out);  // without --check: no such bus
+  // The same frames from a task file as birp fit writes it.
+  const std::string buses =
+      write(dir, "buses.toml",
+            "model = \"" + std::string(BIRP_GOLDEN_DIR) +
+                "/model_v1_d3.birp\"\narm = \"left\"\n"
+                "follower_bus = \"nosuchcan0\"\nleader_bus = \"nosuchcan1\"\n");
+  const std::string task =
+      write(dir, "m.task.json",
+            R"({"dimension": 3, "start": {"left": [0.6, 0.2, 1.0], "right": [0.6, -0.2, 1.0]},
+                "end": {"left": [0.7, 0.1, 1.1], "right": [0.7, -0.1, 1.1]}, "objects": []})");
+  EXPECT_EQ(run("--config '" + buses + "' --check"), 2);  // no frames: refused
+  EXPECT_NE(read(out).find("the model uses this frame: give --start-left"), std::string::npos)
+      << read(out);
+  EXPECT_EQ(run("--config '" + buses + "' --task '" + task + "' --check"), 0) << read(out);
   const std::string bad = write(dir, "bad.toml", "[drives]\nheartbeat_ms = 100\n");
   EXPECT_EQ(run("--config '" + bad + "'"), 2);
   EXPECT_NE(read(out).find(bad + ":1:2: drives: unknown key"), std::string::npos) << read(out);

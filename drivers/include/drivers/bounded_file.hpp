@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <string>
 
-namespace birp::drivers::tools {
+namespace birp::drivers {
 
 // The whole of a regular file of at most max_bytes, or false with the reason in error: a
 // directory, a device or a pipe (which may never end) is refused before anything is read, and
@@ -12,4 +12,4 @@ namespace birp::drivers::tools {
 [[nodiscard]] bool read_bounded_file(const char* path, std::size_t max_bytes, std::string& bytes,
                                      std::string& error);
 
-}  // namespace birp::drivers::tools
+}  // namespace birp::drivers

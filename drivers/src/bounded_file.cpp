@@ -1,15 +1,14 @@
-#include "bounded_file.hpp"
-
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
+#include <drivers/bounded_file.hpp>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <utility>
 
-namespace birp::drivers::tools {
+namespace birp::drivers {
 namespace {
 
 const char* kind_of(mode_t mode) {
@@ -76,4 +75,4 @@ bool read_bounded_file(const char* path, std::size_t max_bytes, std::string& byt
   return true;
 }
 
-}  // namespace birp::drivers::tools
+}  // namespace birp::drivers
