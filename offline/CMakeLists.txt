@@ -19,6 +19,7 @@ add_library(birp_offline STATIC
   src/paper_experiments.cpp
   src/phase_samples.cpp
   src/robot_mapping.cpp
+  src/run_review.cpp
   src/sigma_sweep.cpp
   src/svg_document.cpp
   src/synthetic_demonstrations.cpp
@@ -47,6 +48,7 @@ add_executable(birp_cli
   cli/paper_command.cpp
   cli/paper_settings.cpp
   cli/plot_command.cpp
+  cli/review_command.cpp
   cli/pose_output.cpp
   cli/progress.cpp
   cli/sweep_command.cpp

@@ -31,6 +31,7 @@ constexpr Command kCommands[] = {
     {"sweep", birp::cli::sweep_command, "sweep sigma_repr and sigma_ctrl on those experiments"},
     {"fk", birp::cli::fk_command, "where an arm's tool is for given joint angles"},
     {"ik", birp::cli::ik_command, "joint angles that put an arm's tool at a pose"},
+    {"review", birp::cli::review_command, "a robot run's log against the offline motion it ran"},
 };
 
 void print_usage(std::ostream& out) {

@@ -17,5 +17,6 @@ int paper_command(std::span<char* const> arguments);
 int sweep_command(std::span<char* const> arguments);
 int fk_command(std::span<char* const> arguments);
 int ik_command(std::span<char* const> arguments);
+int review_command(std::span<char* const> arguments);
 
 }  // namespace birp::cli
