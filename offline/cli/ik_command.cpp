@@ -1,5 +1,6 @@
 // birp ik: joint angles that put CURI's tool at a pose, by the solver the robot runs.
 #include <cstdio>
+#include <offline/output_set.hpp>
 #include <offline/text_fields.hpp>
 #include <stdexcept>
 #include <string>
@@ -74,6 +75,20 @@ void print_result(const ArmSelection& arm, const IkTarget<double>& target, bool 
               target.constrain_orientation ? "" : " (orientation free)");
 }
 
+// min,max,max_velocity,initial per joint (drivers/tools/joint_limits_csv.hpp), from the robot
+// description: a simulated arm standing at `q`.
+void write_sim_arm_limits(const std::string& path, curi::Side side, const JointAngles& q) {
+  offline::write_file_atomically(path, [&](std::ostream& out) {
+    out << "min,max,max_velocity,initial\n";
+    for (int j = 0; j < curi::kArmJoints; ++j) {
+      const JointDescription& joint = curi::arm_joints(side)[static_cast<std::size_t>(j)];
+      out << offline::format_number(joint.lower) << "," << offline::format_number(joint.upper)
+          << "," << offline::format_number(joint.velocity) << "," << offline::format_number(q[j])
+          << "\n";
+    }
+  });
+}
+
 }  // namespace
 
 int ik_command(std::span<char* const> arguments) {
@@ -83,7 +98,10 @@ int ik_command(std::span<char* const> arguments) {
        "without one the orientation is free"},
       {"--seed", "Q1,...,Q7|ready",
        "where the solver starts, in rad; among the solutions it prefers those near it", "ready"},
-      {"--iterations", "N", "the solver's iteration budget", "500"}};
+      {"--iterations", "N", "the solver's iteration budget", "500"},
+      {"--sim-arm-limits", "FILE",
+       "also write birp-sim-arm's --limits file: the arm's joint limits and velocities, the "
+       "joints starting at the solution"}};
   for (OptionSpec& o : arm_selection_options())
     options.push_back(std::move(o));
   Arguments args("birp ik --pose X,Y,Z[,QX,QY,QZ,QW] [options]",
@@ -111,6 +129,9 @@ int ik_command(std::span<char* const> arguments) {
   if (status == Status::Unreachable) {
     throw std::runtime_error("the pose is out of reach: the closest posture found is " +
                              describe_error(result, target.constrain_orientation) + " away");
+  }
+  if (args.given("--sim-arm-limits")) {
+    write_sim_arm_limits(args.value("--sim-arm-limits"), arm.side, result.q);
   }
   return 0;
 }

@@ -47,8 +47,8 @@ std::size_t lines(const std::string& text) {
 
 TEST(Cli, EveryCommandHasHelp) {
   const TempDir dir;
-  for (const std::string command :
-       {"import", "synth", "fit", "inspect", "generate", "plot", "paper", "sweep", "fk", "ik"}) {
+  for (const std::string command : {"import", "synth", "fit", "inspect", "generate", "plot",
+                                    "paper", "sweep", "fk", "ik", "review"}) {
     const CliRun r = birp(dir, command + " --help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("usage: birp " + command), std::string::npos) << command;
@@ -153,6 +153,55 @@ TEST(Cli, KinematicsRefusesBadInputNamingTheOption) {
   EXPECT_NE(r.err.find("the pose is out of reach: the closest posture found is "),
             std::string::npos)
       << r.err;
+}
+
+// The simulated arm's limits file for a posture, and the review of a run standing at it: the
+// arm held where the motion's follower stays is 0 mm from the plan; a follower 5 cm off, 50 mm.
+TEST(Cli, ReviewMeasuresARunAgainstItsMotion) {
+  const TempDir dir;
+  CliRun r = birp(dir, "ik --arm right --pose 0.65,-0.25,1.0 --json --sim-arm-limits limits.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<double> q = nlohmann::json::parse(r.out).at("q").get<std::vector<double>>();
+  std::istringstream limits(read(dir / "limits.csv"));
+  std::string line;
+  std::getline(limits, line);
+  EXPECT_EQ(line, "min,max,max_velocity,initial");
+  std::string run = "time_s,phase,status,arm_phase,leader_x,leader_y,leader_z,ref_x,ref_y,ref_z";
+  for (int j = 1; j <= 7; ++j)
+    run += ",measured_q" + std::to_string(j);
+  run += "\n";
+  std::string joints;
+  for (std::size_t j = 0; std::getline(limits, line); ++j) {
+    ASSERT_LT(j, q.size());
+    EXPECT_DOUBLE_EQ(std::stod(line.substr(line.rfind(',') + 1)), q[j]) << line;
+    joints += "," + line.substr(line.rfind(',') + 1);
+  }
+  for (const char* status : {"waiting for the leader", "tracking", "finished"})
+    run += std::string("0.1,0.5,") + status + ",operation enabled,0,0,0,0.65,-0.25,1.0" + joints +
+           "\n";
+  std::ofstream(dir / "run.csv") << run;
+  std::ofstream(dir / "motion.csv")
+      << "demo,time,left_x,left_y,left_z,right_x,right_y,right_z\n"
+         "0,0,0.6,0.2,1,0.65,-0.25,1.0\n0,1,0.6,0.2,1,0.65,-0.20,1.0\n";
+  r = birp(dir, "review run.csv --motion motion.csv --arm right -o run.svg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("3 cycles logged, 2 commanded"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("to the plan: RMS 25.0 mm"), std::string::npos) << r.out;  // half way
+  EXPECT_NE(r.out.find("to the reference: RMS 0.0 mm"), std::string::npos) << r.out;
+  EXPECT_NE(read(dir / "run.svg").find("<svg"), std::string::npos);
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {"review run.csv --arm right", "--motion is required"},
+      {"review run.csv --motion motion.csv", "--arm (the follower) is required"},
+      {"review run.csv --motion motion.csv --arm right --frame link0", "--frame: the motion"},
+      {"review run.csv --motion motion.csv --arm right -o run.csv", "run.csv"}};
+  for (const auto& [args, message] : bad) {
+    r = birp(dir, args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+  }
+  r = birp(dir, "review motion.csv --motion motion.csv --arm right");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("motion.csv: no column 'status'"), std::string::npos) << r.err;
 }
 
 // Box carrying, synergistic: synth, fit with every coordination, inspect, generate for a moved
