@@ -49,21 +49,57 @@ template <typename S, int D, int O>
   return validate(out);
 }
 
-// The frames of one model in this task, in the model's frame order. The Relative slot gets an
-// identity frame at the origin: its rotation is the caller's to set, its origin moves per step.
-template <typename S, int D, int K, int P, int O>
-[[nodiscard]] Status resolve_frames(const TaskParameters<S, D, O>& task, Arm arm,
-                                    const PhaseModel<S, D, K, P>& model,
-                                    std::array<TaskFrame<S, D>, kSlots<P>>& out) {
+// The frame a relative-motion model's frame is attached to. That model's data is the
+// displacement x_left - x_right, which translating the whole scene leaves unchanged: an object
+// frame may rotate it, never translate it (its origin is dropped), and RelativeStart/End are
+// displacements themselves.
+template <typename S, int D, int O>
+[[nodiscard]] Status relative_motion_frame(const TaskParameters<S, D, O>& task,
+                                           const ModelFrame<S>& frame, TaskFrame<S, D>& out) {
+  if (const Status s = fixed_frame(task, Arm::Left, frame, out); !is_ok(s)) return s;
+  if (frame.kind == FrameKind::Object) out.origin.setZero();
+  return Status::Ok;
+}
+
+namespace detail {
+// The frames of one model in its frame order, each fixed one by `fixed(frame, out)`. The Relative
+// slot gets an identity frame at the origin: its rotation is the caller's to set, its origin
+// moves per step.
+template <typename S, int D, int K, int P, typename Fixed>
+[[nodiscard]] Status resolve_model_frames(const PhaseModel<S, D, K, P>& model, Fixed fixed,
+                                          std::array<TaskFrame<S, D>, kSlots<P>>& out) {
   if (model.frames > kSlots<P>) return Status::CapacityExceeded;
   for (std::size_t j = 0; j < model.frames; ++j) {
     if (model.frame[j].kind == FrameKind::Relative) {
       out[j] = TaskFrame<S, D>{};
       continue;
     }
-    if (const Status s = fixed_frame(task, arm, model.frame[j], out[j]); !is_ok(s)) return s;
+    if (const Status s = fixed(model.frame[j], out[j]); !is_ok(s)) return s;
   }
   return Status::Ok;
+}
+}  // namespace detail
+
+// The frames of arm `arm`'s model in this task, in the model's frame order.
+template <typename S, int D, int K, int P, int O>
+[[nodiscard]] Status resolve_frames(const TaskParameters<S, D, O>& task, Arm arm,
+                                    const PhaseModel<S, D, K, P>& model,
+                                    std::array<TaskFrame<S, D>, kSlots<P>>& out) {
+  return detail::resolve_model_frames(
+      model,
+      [&](const ModelFrame<S>& f, TaskFrame<S, D>& o) { return fixed_frame(task, arm, f, o); },
+      out);
+}
+
+// The frames of the relative-motion model in this task (relative_motion_frame).
+template <typename S, int D, int K, int P, int O>
+[[nodiscard]] Status resolve_relative_motion_frames(const TaskParameters<S, D, O>& task,
+                                                    const PhaseModel<S, D, K, P>& model,
+                                                    std::array<TaskFrame<S, D>, kSlots<P>>& out) {
+  return detail::resolve_model_frames(
+      model,
+      [&](const ModelFrame<S>& f, TaskFrame<S, D>& o) { return relative_motion_frame(task, f, o); },
+      out);
 }
 
 }  // namespace birp

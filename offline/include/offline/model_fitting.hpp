@@ -51,7 +51,9 @@ template <int D>
     for (std::size_t j = 0; j < frames.size(); ++j) {
       TaskFrame<double, D> frame;
       if (frames[j].kind != FrameKind::Relative) {
-        if (const Status s = fixed_frame(task, arm, frames[j], frame); !is_ok(s)) return s;
+        const Status s = role < 2 ? fixed_frame(task, arm, frames[j], frame)
+                                  : relative_motion_frame(task, frames[j], frame);
+        if (!is_ok(s)) return s;
       }
       for (Eigen::Index t = 0; t < T; ++t) {
         const Vec<double, N> xi = role < 2 ? Vec<double, N>(states[role].col(t))

@@ -96,7 +96,7 @@ class Generator {
     }
     if (!coordinated) return Status::Ok;
     if (!model_.has_relative_model) return Status::InvalidArgument;
-    return relative_.bind(model_.relative, task_, Arm::Left, model_);
+    return relative_.bind(model_.relative, task_, std::nullopt, model_);
   }
 
   // One arm tracking its reference, the relative frame at `other` (ignored without one).

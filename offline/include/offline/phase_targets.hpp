@@ -1,6 +1,7 @@
 #pragma once
 
 #include <offline/model_capacity.hpp>
+#include <optional>
 #include <vector>
 
 #include <birp/phase_reference.hpp>
@@ -17,11 +18,15 @@ class PhaseTargets {
   using State = Vec<double, N>;
   using Precision = Mat<double, N, N>;
 
-  // `arm` is the arm whose model it is (any for the relative-motion model).
-  [[nodiscard]] Status bind(const OfflinePhaseModel<D>& model, const OfflineTask<D>& task, Arm arm,
-                            const OfflineModel<D>& owner) {
+  // `arm` is the arm whose model it is; none for the relative-motion model.
+  [[nodiscard]] Status bind(const OfflinePhaseModel<D>& model, const OfflineTask<D>& task,
+                            std::optional<Arm> arm, const OfflineModel<D>& owner) {
     std::array<TaskFrame<double, D>, kSlots<kMaxFrames>> frames;
-    if (const Status s = resolve_frames(task, arm, model, frames); !is_ok(s)) return s;
+    if (const Status s = arm ? resolve_frames(task, *arm, model, frames)
+                             : resolve_relative_motion_frames(task, model, frames);
+        !is_ok(s)) {
+      return s;
+    }
     const TrackingParameters<double>& tracking = owner.tracking;
     if (const Status s = reference_.bind(model, {frames.data(), model.frames},
                                          tracking.min_precision, tracking.max_precision);
