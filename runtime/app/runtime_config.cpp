@@ -4,9 +4,9 @@
 #include <drivers/bounded_file.hpp>
 #include <filesystem>
 #include <string_view>
-#include <toml++/toml.h>
 
 #include "task_file.hpp"
+#include "toml.hpp"
 
 namespace birp::runtime::app {
 
@@ -246,6 +246,28 @@ void read_joints(ConfigReader& r, const toml::node& node, RuntimeOptions& o) {
   if (r.ok()) o.joints = settings;
 }
 
+// Debian 12's toml++ 3.3 reaches __builtin_unreachable() on some non-ASCII characters where
+// whitespace may stand (found by the runtime_settings fuzz target; marzer/tomlplusplus#190 and
+// #295, fixed upstream after 3.3): undefined behaviour. Every key and value of the file is ASCII,
+// so non-ASCII text is refused before toml++ sees it.
+bool ascii_only(std::string_view text, const std::string& path, std::string& error) {
+  std::size_t line = 1;
+  std::size_t column = 1;
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) >= 0x80) {
+      error = path + ":" + std::to_string(line) + ":" + std::to_string(column) +
+              ": non-ASCII text (the configuration is ASCII only)";
+      return false;
+    }
+    ++column;
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 bool read_runtime_config(const std::string& path, RuntimeOptions& o, std::string& error) {
@@ -254,6 +276,12 @@ bool read_runtime_config(const std::string& path, RuntimeOptions& o, std::string
     error = "cannot read the configuration: " + error;
     return false;
   }
+  return parse_runtime_config(text, path, o, error);
+}
+
+bool parse_runtime_config(std::string_view text, const std::string& path, RuntimeOptions& o,
+                          std::string& error) {
+  if (!ascii_only(text, path, error)) return false;
   toml::parse_result parsed = toml::parse(text, path);
   if (!parsed) {
     const toml::parse_error& e = parsed.error();

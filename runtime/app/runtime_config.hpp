@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "runtime_options.hpp"
 
@@ -12,5 +13,8 @@ namespace birp::runtime::app {
 // take: a syntax error, an unknown key, a wrong type, a value out of range.
 [[nodiscard]] bool read_runtime_config(const std::string& path, RuntimeOptions& options,
                                        std::string& error);
+// The same from the file's text (`path` names it, and relative paths are relative to it).
+[[nodiscard]] bool parse_runtime_config(std::string_view text, const std::string& path,
+                                        RuntimeOptions& options, std::string& error);
 
 }  // namespace birp::runtime::app

@@ -141,8 +141,11 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
        {"--start-right", &o.start[index(Arm::Right)]},
        {"--end-left", &o.end[index(Arm::Left)]},
        {"--end-right", &o.end[index(Arm::Right)]}}};
-  for (const auto& [name, frame] : frames) {
-    app.add_option(name)->each([frame](const std::string& text) { *frame = parse_position(text); });
+  for (const auto& entry : frames) {
+    std::optional<Vec<double, 3>>* frame = entry.second;  // a structured binding is not captured
+    app.add_option(entry.first)->each([frame](const std::string& text) {
+      *frame = parse_position(text);
+    });
   }
   bool objects_given = false;
   app.add_option("--object")

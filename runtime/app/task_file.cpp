@@ -89,6 +89,11 @@ bool read_task_file(const std::string& path, RuntimeOptions& o, std::string& err
     error = "cannot read the task: " + error;
     return false;
   }
+  return parse_task_file(text, path, o, error);
+}
+
+bool parse_task_file(std::string_view text, const std::string& path, RuntimeOptions& o,
+                     std::string& error) {
   nlohmann::json task;
   try {
     task = nlohmann::json::parse(text);

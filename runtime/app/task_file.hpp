@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "runtime_options.hpp"
 
@@ -12,5 +13,8 @@ namespace birp::runtime::app {
 // `error` naming the file and the field for anything it cannot take.
 [[nodiscard]] bool read_task_file(const std::string& path, RuntimeOptions& options,
                                   std::string& error);
+// The same from the file's text; `path` names it in messages.
+[[nodiscard]] bool parse_task_file(std::string_view text, const std::string& path,
+                                   RuntimeOptions& options, std::string& error);
 
 }  // namespace birp::runtime::app

@@ -1,6 +1,6 @@
 # Fuzz targets for every parser of outside input (docs/reliability.md): the model blob, the
 # demonstration files (canonical CSV, NPY, Motive take), task JSON, the robot programs' leader
-# trajectory and joint limits, and the code fed from the bus (leader pose, CANopen/CiA 402 master,
+# trajectory and joint limits, birp-runtime's configuration and task files, and the code fed from the bus (leader pose, CANopen/CiA 402 master,
 # simulated drives). Each is a libFuzzer target (LLVMFuzzerTestOneInput) and a ctest (label fuzz)
 # over its seeds (made by make_seeds.py, with Debian's python3 and numpy, from the real files and
 # recorded bus traffic) and its regression inputs (regressions/<target>/: every crash found):
@@ -14,7 +14,8 @@ set(BIRP_FUZZ_SEEDS ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 add_test(NAME fuzz.seeds
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py
           --shared ${BIRP_SHARED_DIR} --golden ${PROJECT_SOURCE_DIR}/tests/golden
-          --recordings ${CMAKE_CURRENT_SOURCE_DIR}/recordings --out ${BIRP_FUZZ_SEEDS})
+          --recordings ${CMAKE_CURRENT_SOURCE_DIR}/recordings
+          --runtime-config ${PROJECT_SOURCE_DIR}/packaging/birp-runtime.toml --out ${BIRP_FUZZ_SEEDS})
 set_tests_properties(fuzz.seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
 
 # What the fuzz preset builds: the targets and what they link, nothing else.
@@ -53,6 +54,8 @@ birp_fuzz_target(leader_trajectory_fuzz RUNS 20000 SOURCES leader_trajectory_fuz
                  LIBRARIES birp_drivers_tool_support)
 birp_fuzz_target(joint_limits_fuzz RUNS 20000 SOURCES joint_limits_fuzz.cpp
                  LIBRARIES birp_drivers_tool_support)
+birp_fuzz_target(runtime_settings_fuzz RUNS 20000 SOURCES runtime_settings_fuzz.cpp
+                 LIBRARIES birp_runtime_options)
 if(TARGET birp_offline)
   birp_fuzz_target(model_blob_fuzz RUNS 20000 SOURCES model_blob_fuzz.cpp
                    LIBRARIES birp_runtime birp_offline)

@@ -92,6 +92,19 @@ def task_seeds():
             "planar.task.json": json.dumps(planar).encode()}
 
 
+def runtime_settings_seeds(config_path):
+    """birp-runtime's files: the shipped configuration (first byte even) with a [task] filled in,
+    and the task files (odd)."""
+    config = config_path.read_bytes()
+    task = (b"[task]\nstart_left = [0.5, 0.3, 1.0]\n"
+            b"objects = [[0.7, 0.0, 0.9], [0.7, 0.0, 0.9, 0.0, 0.0, 0.7071068, 0.7071068]]\n")
+    seeds = {"shipped.toml": b"\x00" + config,
+             "task.toml": b"\x00" + config.replace(b"[task]\n", task, 1)}
+    for name, text in task_seeds().items():
+        seeds[name] = b"\x01" + text
+    return seeds
+
+
 def trajectory_seeds():
     lines = ["time,x,y,z,qx,qy,qz,qw"]
     for k in range(6):
@@ -157,6 +170,7 @@ def main():
     parser.add_argument("--shared", type=pathlib.Path, required=True)
     parser.add_argument("--golden", type=pathlib.Path, required=True)
     parser.add_argument("--recordings", type=pathlib.Path, required=True)
+    parser.add_argument("--runtime-config", type=pathlib.Path, required=True)
     parser.add_argument("--out", type=pathlib.Path, required=True)
     args = parser.parse_args()
     take = next((args.shared / "data" / "optitrack").glob("Take *.csv"))
@@ -172,6 +186,7 @@ def main():
         "npy_table_fuzz": npy_seeds(),
         "motive_take_fuzz": motive_seeds(take),
         "task_json_fuzz": task_seeds(),
+        "runtime_settings_fuzz": runtime_settings_seeds(args.runtime_config),
     }
     for target, files in seeds.items():
         folder = args.out / target

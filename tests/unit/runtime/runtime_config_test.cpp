@@ -242,6 +242,10 @@ TEST(RuntimeConfig, BadFilesAreRefusedNamingFileLineAndKey) {
       {"arm = \"middle\"\n", ":1:7: arm: must be \"left\" or \"right\""},
       {"realtime = 1\n", ":1:12: realtime: must be true or false"},
       {"horizon = \n", ":1:"},  // a syntax error, with toml++'s description
+      {"[[[1]]]\n",
+       ":1:3: Error while parsing key: expected bare key starting character"},  // toml++ 3.3
+                                                                                // asserted here
+      {"horizon = 30\n:\xd0\x84[\n", ":2:2: non-ASCII text"},                   // UB in toml++ 3.3
       {"[task]\nstart_left = [1, 2]\n", ":2:14: task.start_left: must be an array of 3 numbers"},
       {"[task]\nstart_lefft = [1, 2, 3]\n", ":2:1: task.start_lefft: unknown key"},
       {"[task]\nobjects = [[1, 2, 3], [1, nan, 3]]\n",
