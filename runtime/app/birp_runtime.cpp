@@ -194,6 +194,15 @@ bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
   return true;
 }
 
+// The drives the bring-up enabled, once the loop controls.
+void print_drives(const drivers::ArmConfig& config) {
+  std::printf("drives: %zu in operation enabled, cyclic synchronous position, nodes",
+              config.joint_count);
+  for (std::size_t j = 0; j < config.joint_count; ++j)
+    std::printf("%s %u", j == 0 ? "" : ",", static_cast<unsigned>(config.joints[j].node_id));
+  std::printf("\n");
+}
+
 // Every counter of docs/leader-pose-protocol.md, and what the run achieved (run_outcome.hpp).
 void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t control_cycles,
                    const RunAssessment& outcome) {
@@ -325,6 +334,7 @@ int run(const RuntimeOptions& o) {
       if (loop->state() == LoopState::Controlling) control_start = now;
       // Once per change of state, never in steady cycling.
       std::printf("state: %s (arm %s)\n", to_string(loop->state()), to_string(loop->arm().phase()));
+      if (loop->state() == LoopState::Controlling) print_drives(config);
       std::fflush(stdout);
     }
     next += o.cycle_ns;

@@ -326,6 +326,10 @@ TEST_P(RuntimeFollowsOnVcan, FromBringUpToShutdownWitnessedByCandump) {
   const std::string said = whole_file(out_);
   EXPECT_NE(said.find("the motion is finished: shutting down"), std::string::npos);
   EXPECT_NE(said.find("summary: finished"), std::string::npos) << said;
+  EXPECT_NE(said.find("drives: 7 in operation enabled, cyclic synchronous position, nodes 1, 2, 3, "
+                      "4, 5, 6, 7"),
+            std::string::npos)
+      << said;
   EXPECT_NE(said.find(fd ? "at 100 Hz (FD)" : "at 100 Hz (classic)"), std::string::npos) << said;
   EXPECT_NE(said.find(" 0 malformed, 0 missed in 0 gaps, 0 late or duplicate, 0 incomplete"),
             std::string::npos)
