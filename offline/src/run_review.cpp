@@ -82,8 +82,7 @@ Figure review_figure(const RunReview& review, const Eigen::MatrixXd& planned_lea
   Figure figure;
   figure.title = title;
   figure.columns = 2;
-  FigurePanel paths{
-      "the follower's tool: executed (measured joints) and planned (dashed)", {}, {}, {}};
+  FigurePanel paths{"both hands: executed, and planned (dashed)", {}, {}, {}};
   paths.curves.push_back({planned_leader, kLeftColor, 1.0, 0.35, true});
   paths.curves.push_back({review.leader, kLeftColor, 1.5, 1.0, false});
   paths.curves.push_back({review.planned, kRightColor, 1.5, 0.6, true});
@@ -93,8 +92,7 @@ Figure review_figure(const RunReview& review, const Eigen::MatrixXd& planned_lea
   Eigen::MatrixXd distance(2, review.distance.size());
   distance.row(0) = 100.0 * review.phase.transpose();
   distance.row(1) = 1000.0 * review.distance.transpose();
-  FigurePanel error{
-      "distance to the plan, mm (vertical), over the phase, % (horizontal)", {}, {}, {}};
+  FigurePanel error{"follower to plan, mm, over the phase, %", {}, {}, {}};
   error.curves.push_back({distance, kRightColor, 1.5, 1.0, false});
   figure.panels.push_back(std::move(error));
   figure.legend = {{"leader (planned light, as received solid)", kLeftColor},
