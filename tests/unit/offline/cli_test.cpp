@@ -174,7 +174,7 @@ TEST(Cli, ReviewMeasuresARunAgainstItsMotion) {
   for (std::size_t j = 0; std::getline(limits, line); ++j) {
     ASSERT_LT(j, q.size());
     EXPECT_DOUBLE_EQ(std::stod(line.substr(line.rfind(',') + 1)), q[j]) << line;
-    joints += "," + line.substr(line.rfind(',') + 1);
+    joints.append(",").append(line, line.rfind(',') + 1);
   }
   for (const char* status : {"waiting for the leader", "tracking", "finished"})
     run += std::string("0.1,0.5,") + status + ",operation enabled,0,0,0,0.65,-0.25,1.0" + joints +
