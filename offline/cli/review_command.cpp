@@ -1,6 +1,5 @@
 // birp review: what a robot run did against the offline motion it executed (the follower's tool
 // from the drives' measured joints, the motion at the controller's phase), in numbers and an SVG.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -75,7 +74,7 @@ int review_command(std::span<char* const> arguments) {
   const offline::DemonstrationSet motion = offline::read_demonstrations(args.value("--motion"));
   if (motion.dimension != 3) throw std::invalid_argument(args.value("--motion") + ": not 3-D");
   const Arm follower = arm.side == curi::Side::Left ? Arm::Left : Arm::Right;
-  const Arm leader = follower == Arm::Left ? Arm::Right : Arm::Left;
+  const Arm leader = other(follower);
   const auto& planned = motion.demos.front().arm;
   const offline::RunReview review =
       offline::review_run(log, planned[index(follower)].position, arm.chain);

@@ -146,13 +146,13 @@ class ConfigReader {
     if (array != nullptr && array->size() == 7) {
       Vec<double, 7> v;
       if (!numbers(node, key, v)) return false;
-      const Vec<double, 4> q = v.tail<4>();
-      if (!is_unit_quaternion(q)) {
+      const std::optional<Eigen::Quaterniond> orientation = unit_quaternion(v.tail<4>());
+      if (!orientation) {
         fail(node.source(), key, "its quaternion [qx, qy, qz, qw] is not a unit one");
         return false;
       }
       out.position = v.head<3>();
-      out.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+      out.orientation = *orientation;
       return true;
     }
     if (array == nullptr || array->size() != 3) {

@@ -26,9 +26,9 @@ model blob, task, a bus configuration that does not fit, an FD leader on a class
 Settings come from the configuration file (--config, TOML; docs/runtime.md), then from the
 command line over it: every option below but --config and --check has a key of the same name
 there (dashes as underscores; --no-realtime is `realtime = false`; MODEL.birp is `model`), the
-task frames go in a [task] table (--task is its `file`), the drives' node IDs, scaling and limits in seven [[joints]]
-tables. MODEL.birp, the buses and --arm are required
-from one or the other.
+task frames go in a [task] table (--task is its `file`), the drives' node IDs, scaling and
+limits in seven [[joints]] tables. MODEL.birp, the buses and --arm are required from one or the
+other.
 
 Task frames (robot frame, m; those the follower's model uses are required):
   --task FILE.json     a task file as birp fit and birp generate write it (all of its frames;
@@ -89,11 +89,11 @@ Vec<double, 3> parse_position(const std::string& text) {
 ObjectFrame parse_object(const std::string& text) {
   const std::vector<double> v = numbers(text);
   ObjectFrame object;
-  if (v.size() == 3) {
+  std::optional<Eigen::Quaterniond> orientation;
+  if (v.size() == 7) orientation = unit_quaternion({v[3], v[4], v[5], v[6]});
+  if (v.size() == 3 || orientation) {
     object.position = {v[0], v[1], v[2]};
-  } else if (v.size() == 7 && is_unit_quaternion({v[3], v[4], v[5], v[6]})) {
-    object.position = {v[0], v[1], v[2]};
-    object.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized();
+    if (orientation) object.orientation = *orientation;
   } else {
     throw CLI::ValidationError("'" + text +
                                "' is not X,Y,Z or X,Y,Z,QX,QY,QZ,QW (m, and a unit quaternion)");

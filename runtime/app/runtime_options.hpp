@@ -38,10 +38,12 @@ struct ObjectFrame {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
-// A task's quaternion (x, y, z, w) is taken when its norm is 1 within this; it is normalised.
+// A task's quaternion as files and options write it, (x, y, z, w): taken, normalised, when its
+// norm is 1 within kUnitQuaternionTolerance; otherwise none.
 inline constexpr double kUnitQuaternionTolerance = 1e-3;
-[[nodiscard]] inline bool is_unit_quaternion(const Vec<double, 4>& q) {
-  return std::abs(q.norm() - 1.0) <= kUnitQuaternionTolerance;
+[[nodiscard]] inline std::optional<Eigen::Quaterniond> unit_quaternion(const Vec<double, 4>& xyzw) {
+  if (std::abs(xyzw.norm() - 1.0) > kUnitQuaternionTolerance) return std::nullopt;
+  return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).normalized();
 }
 
 // One drive of the follower arm as the configuration file describes it; without a [[joints]]

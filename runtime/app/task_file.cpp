@@ -72,10 +72,11 @@ void read_objects(TaskReader& r, const nlohmann::json& task, RuntimeOptions& o) 
     if (objects[i].contains("orientation")) {
       Vec<double, 4> q;  // x, y, z, w as the file writes it
       if (!r.numbers(&objects[i]["orientation"], field + ".orientation", q)) return;
-      if (!is_unit_quaternion(q)) {
+      const std::optional<Eigen::Quaterniond> orientation = unit_quaternion(q);
+      if (!orientation) {
         return r.fail(field + ".orientation", "is not a unit quaternion [qx, qy, qz, qw]");
       }
-      object.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+      object.orientation = *orientation;
     }
     o.objects.push_back(object);
   }
