@@ -3,13 +3,18 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_library(birp_offline STATIC
   src/output_set.cpp
+  src/arm_pose.cpp
   src/csv_table.cpp
   src/demonstration.cpp
   src/demonstration_file.cpp
   src/demonstration_table.cpp
   src/figure.cpp
+  src/fit_settings.cpp
+  src/fitted_model.cpp
   src/frame_layout.cpp
   src/model_figures.cpp
+  src/model_file.cpp
+  src/model_summary.cpp
   src/model_fitting.cpp
   src/motion_generation.cpp
   src/motion_metrics.cpp
@@ -24,6 +29,7 @@ add_library(birp_offline STATIC
   src/svg_document.cpp
   src/synthetic_demonstrations.cpp
   src/task.cpp
+  src/task_motion.cpp
   src/text_fields.cpp
   src/tp_gmm.cpp
   src/trajectory_file.cpp
@@ -44,7 +50,6 @@ add_executable(birp_cli
   cli/ik_command.cpp
   cli/import_command.cpp
   cli/inspect_command.cpp
-  cli/model_file.cpp
   cli/paper_command.cpp
   cli/paper_settings.cpp
   cli/plot_command.cpp

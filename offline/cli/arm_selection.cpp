@@ -1,14 +1,12 @@
 #include "arm_selection.hpp"
 
+#include <offline/arm_pose.hpp>
 #include <offline/text_fields.hpp>
 #include <stdexcept>
 
 namespace birp::cli {
 
 namespace {
-
-// The three actuated torso joints in kTorso, in --torso's order (yaw, pitch1, pitch2).
-constexpr std::array<std::size_t, 3> kTorsoJointIndex{2, 3, 5};
 
 std::vector<double> numbers(const Arguments& args, const std::string& option, std::size_t count) {
   try {
@@ -20,15 +18,11 @@ std::vector<double> numbers(const Arguments& args, const std::string& option, st
 
 curi::TorsoAngles read_torso(const Arguments& args) {
   const std::vector<double> angles = numbers(args, "--torso", 3);
-  for (std::size_t i = 0; i < angles.size(); ++i) {
-    const JointDescription& joint = curi::kTorso[kTorsoJointIndex[i]];
-    if (angles[i] < joint.lower || angles[i] > joint.upper) {
-      throw UsageError("--torso: " + offline::format_number(angles[i]) + " rad is outside " +
-                       joint.name + "'s range [" + offline::format_number(joint.lower) + ", " +
-                       offline::format_number(joint.upper) + "]");
-    }
+  const curi::TorsoAngles torso{angles[0], angles[1], angles[2]};
+  if (const std::string problem = offline::torso_range_problem(torso); !problem.empty()) {
+    throw UsageError("--torso: " + problem);
   }
-  return {angles[0], angles[1], angles[2]};
+  return torso;
 }
 
 template <typename T>
@@ -80,14 +74,10 @@ JointAngles read_joint_angles(const Arguments& args, const std::string& option,
   if (args.value(option) == "ready") return curi::ready_posture<double>(arm.side);
   const std::vector<double> angles = numbers(args, option, curi::kArmJoints);
   JointAngles q;
-  for (int i = 0; i < curi::kArmJoints; ++i) {
+  for (int i = 0; i < curi::kArmJoints; ++i)
     q[i] = angles[static_cast<std::size_t>(i)];
-    if (q[i] < arm.chain.lower[i] || q[i] > arm.chain.upper[i]) {
-      throw UsageError(option + ": joint " + std::to_string(i + 1) + " at " +
-                       offline::format_number(q[i]) + " rad is outside its range [" +
-                       offline::format_number(arm.chain.lower[i]) + ", " +
-                       offline::format_number(arm.chain.upper[i]) + "]");
-    }
+  if (const std::string problem = offline::joint_range_problem(arm.chain, q); !problem.empty()) {
+    throw UsageError(option + ": " + problem);
   }
   return q;
 }

@@ -1,15 +1,15 @@
 #include <cstdio>
 #include <iostream>
 #include <offline/demonstration_file.hpp>
-#include <offline/model_blob_writer.hpp>
-#include <offline/model_fitting.hpp>
+#include <offline/fit_settings.hpp>
+#include <offline/fitted_model.hpp>
+#include <offline/model_file.hpp>
 #include <offline/output_set.hpp>
 #include <offline/text_fields.hpp>
 
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "distinct_paths.hpp"
-#include "model_file.hpp"
 #include "progress.hpp"
 
 namespace birp::cli {
@@ -28,31 +28,26 @@ void fit_and_stage(const offline::DemonstrationSet& set, const offline::FrameLay
                   iteration, ll);
     progress.update(line.data());
   };
-  offline::OfflineModel<D> model;
-  offline::FitReport report;
-  if (const Status s = offline::fit_bimanual_model<D>(set, layout, fit, model, report); !is_ok(s)) {
-    throw std::runtime_error(std::string("fitting failed: ") + to_string(s));
+  offline::FittedModel<D> fitted;
+  if (const Status s = offline::fit_validated_model<D>(set, layout, fit, fitted); !is_ok(s)) {
+    throw std::runtime_error(
+        std::string("fitting failed: ") +
+        (is_ok(fitted.validation.status) ? to_string(s) : offline::describe(fitted.validation)));
   }
   const char* names[] = {"left", "right", "relative"};
-  for (std::size_t role = 0; role < (model.has_relative_model ? 3U : 2U); ++role) {
-    const offline::EmReport& em = report.em[role];
+  for (std::size_t role = 0; role < (fitted.model.has_relative_model ? 3U : 2U); ++role) {
+    const offline::EmReport& em = fitted.report.em[role];
     std::array<char, 160> line{};
     std::snprintf(line.data(), line.size(), "  %-8s %s after %d EM iterations, log-likelihood %.6g",
                   names[role], em.converged ? "converged" : "NOT converged (iteration cap)",
                   em.iterations(), em.log_likelihood.back());
     progress.done(line.data());
   }
-  std::vector<std::byte> blob;
-  if (const Status s = offline::write_model_blob(model, blob); !is_ok(s)) {
-    throw std::runtime_error(std::string("cannot encode the model: ") + to_string(s));
-  }
-  // Read back through the robot's validator before anything is written.
-  (void)load_model<D>(ModelFile{blob, D}, "the fitted model");
-  outputs.stage_bytes(output, blob);
+  outputs.stage_bytes(output, fitted.blob);
 }
 
 // The EM and tracking settings, checked before any file is read.
-offline::FitOptions fit_options(const Arguments& args) {
+offline::FitOptions fit_options(const Arguments& args, offline::Coordination coordination) {
   offline::FitOptions options;
   options.em.components = args.integer("--components");
   options.em.regularizer = args.number("--regularizer");
@@ -63,34 +58,14 @@ offline::FitOptions fit_options(const Arguments& args) {
   options.tracking.sigma_ctrl = args.number("--sigma-ctrl");
   options.tracking.min_precision = args.number("--min-precision");
   options.tracking.max_precision = args.number("--max-precision");
-  options.label = args.given("--label") ? args.value("--label")
-                                        : "birp fit " + args.value("--coordination") +
-                                              " K=" + args.value("--components");
-  if (options.em.components < 1 || options.em.components > offline::kMaxComponents) {
-    throw UsageError("--components must be in [1, " + std::to_string(offline::kMaxComponents) +
-                     "]");
+  options.label = args.given("--label")
+                      ? args.value("--label")
+                      : offline::default_fit_label(coordination, options.em.components);
+  try {
+    offline::check_fit_options(options, args.number("--sigma-repr"));
+  } catch (const offline::InvalidSetting& e) {
+    throw UsageError(std::string("--") + e.what());
   }
-  if (options.label.size() >= BimanualModel<double, 2, 1, 1>::kLabelSize) {
-    throw UsageError("--label is longer than 39 characters");
-  }
-  // What the blob's validator would refuse only after the whole EM run (docs/model-blob.md).
-  const auto require = [](bool ok, const char* option, const char* rule) {
-    if (!ok) throw UsageError(std::string(option) + " must be " + rule);
-  };
-  require(options.samples >= 2 && options.samples <= 65535, "--samples", "in [2, 65535]");
-  require(options.em.regularizer >= 0.0, "--regularizer", ">= 0");
-  require(options.em.tolerance > 0.0, "--tolerance", "> 0");
-  require(options.em.max_iterations >= 1, "--max-iterations", ">= 1");
-  const TrackingParameters<double>& t = options.tracking;
-  require(t.control_cost >= blob::kMinControlCost && t.control_cost <= blob::kMaxControlCost,
-          "--control-cost", "in [1e-9, 1e6]");
-  require(t.sigma_ctrl >= 0.0 && t.sigma_ctrl <= blob::kMaxWeight, "--sigma-ctrl", "in [0, 1e6]");
-  require(t.min_precision >= blob::kMinPrecision && t.min_precision <= blob::kMaxPrecision,
-          "--min-precision", "in [1e-12, 1e12]");
-  require(t.max_precision >= t.min_precision && t.max_precision <= blob::kMaxPrecision,
-          "--max-precision", "in [--min-precision, 1e12]");
-  const double sigma_repr = args.number("--sigma-repr");
-  require(sigma_repr > 0.0 && sigma_repr <= blob::kMaxWeight, "--sigma-repr", "in (0, 1e6]");
   return options;
 }
 
@@ -167,14 +142,14 @@ int fit_command(std::span<char* const> arguments) {
   if (!args.parse(arguments)) return 0;
   if (!args.given("--output")) throw UsageError("--output is required");
   const std::string output = args.value("--output");
-  const std::string task_out =
-      args.given("--task-out") ? args.value("--task-out") : model_task_path(output).string();
+  const std::string task_out = args.given("--task-out") ? args.value("--task-out")
+                                                        : offline::model_task_path(output).string();
   require_distinct_outputs({{"DEMOS", args.positionals()[0]}},
                            {{"--output", output}, {"--task-out", task_out}});
-  const offline::FitOptions options = fit_options(args);
-  const offline::DemonstrationSet set = offline::read_demonstrations(args.positionals()[0]);
   const offline::Coordination coordination =
       offline::parse_coordination(args.value("--coordination"));
+  const offline::FitOptions options = fit_options(args, coordination);
+  const offline::DemonstrationSet set = offline::read_demonstrations(args.positionals()[0]);
   const std::string frames = args.value("--frames");
   const offline::FrameLayout layout = offline::make_frame_layout(
       args.given("--left-frames") ? args.value("--left-frames") : frames,

@@ -1,16 +1,16 @@
 #include <cstdio>
 #include <iostream>
 #include <offline/demonstration_file.hpp>
+#include <offline/model_file.hpp>
 #include <offline/motion_generation.hpp>
 #include <offline/motion_metrics.hpp>
-#include <offline/task.hpp>
+#include <offline/task_motion.hpp>
 #include <offline/text_fields.hpp>
 #include <offline/trajectory_file.hpp>
 
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "distinct_paths.hpp"
-#include "model_file.hpp"
 
 namespace birp::cli {
 
@@ -23,8 +23,8 @@ Arm parse_arm(const std::string& name, const std::string& option) {
 }
 
 template <int D>
-int generate(const Arguments& args, const ModelFile& file, const std::string& source) {
-  const offline::OfflineModel<D> model = load_model<D>(file, source);
+int generate(const Arguments& args, const offline::ModelFile& file, const std::string& source) {
+  const offline::OfflineModel<D> model = offline::load_model<D>(file, source);
   offline::Task task;
   if (args.given("--task")) {
     task = offline::read_task(args.value("--task"));
@@ -51,31 +51,19 @@ int generate(const Arguments& args, const ModelFile& file, const std::string& so
   generation.leader = parse_arm(args.value("--leader"), "--leader");
   generation.tolerance = args.number("--tolerance");
   generation.max_iterations = args.integer("--max-iterations");
-  std::vector<Vec<double, 2 * D>> leader;
+  offline::Trajectory leader;
   if (args.given("--leader-trajectory")) {
     if (generation.mode != offline::GenerationMode::LeaderFollower) {
       throw UsageError("--leader-trajectory needs --mode leader-follower");
     }
-    const offline::Trajectory trajectory =
+    leader =
         offline::read_leader_trajectory(args.value("--leader-trajectory"), generation.leader, D);
-    const Eigen::MatrixXd states =
-        offline::leader_states(trajectory, model.timing.time_step, model.timing.phase_samples);
-    for (Eigen::Index t = 0; t < states.cols(); ++t)
-      leader.emplace_back(states.col(t));
-    task.start[index(generation.leader)] = trajectory.position.col(0);
   }
   offline::GeneratedMotion<D> motion;
-  if (const Status s = offline::generate_motion<D>(model, offline::to_task_parameters<D>(task),
-                                                   generation, leader, motion);
+  if (const Status s = offline::generate_task_motion<D>(
+          model, task, generation, args.given("--leader-trajectory") ? &leader : nullptr, motion);
       !is_ok(s)) {
-    throw std::runtime_error(
-        std::string("generation (") + offline::to_string(generation.mode) +
-        ") failed: " + to_string(s) +
-        (s == Status::InvalidArgument || s == Status::NonFinite
-             ? " (does the model support this mode and task, and are the task and the leader "
-               "within " +
-                   offline::format_number(offline::kMaxPlausiblePosition) + " of the origin?)"
-             : ""));
+    throw std::runtime_error(offline::describe_generation_failure(generation.mode, s));
   }
   std::cerr << "mode " << offline::to_string(generation.mode) << ": " << motion.states[0].size()
             << " steps of " << motion.time_step << " s";
@@ -144,7 +132,7 @@ int generate_command(std::span<char* const> arguments) {
   std::vector<NamedPath> inputs = given_paths(args, {"--task", "--leader-trajectory"});
   inputs.push_back({"MODEL", source});
   require_distinct_outputs(inputs, given_paths(args, {"--output", "--leader-csv"}));
-  const ModelFile file = read_model_file(source);
+  const offline::ModelFile file = offline::read_model_file(source);
   return file.dimension == 2 ? generate<2>(args, file, source) : generate<3>(args, file, source);
 }
 

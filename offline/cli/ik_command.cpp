@@ -1,5 +1,6 @@
 // birp ik: joint angles that put CURI's tool at a pose, by the solver the robot runs.
 #include <cstdio>
+#include <offline/arm_pose.hpp>
 #include <offline/output_set.hpp>
 #include <offline/text_fields.hpp>
 #include <stdexcept>
@@ -15,9 +16,6 @@ namespace birp::cli {
 
 namespace {
 
-// How far a typed quaternion may be from unit length before it is a mistake, not round-off.
-constexpr double kQuaternionNormTolerance = 1e-3;
-
 IkTarget<double> read_target(const Arguments& args, const ArmSelection& arm) {
   const std::string text = args.value("--pose");
   const std::size_t count = offline::split_fields(text).size();
@@ -31,7 +29,7 @@ IkTarget<double> read_target(const Arguments& args, const ArmSelection& arm) {
   pose.translation = {v[0], v[1], v[2]};
   if (count == 7) {
     Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-    if (std::abs(q.norm() - 1.0) > kQuaternionNormTolerance) {
+    if (std::abs(q.norm() - 1.0) > offline::kQuaternionNormTolerance) {
       throw UsageError("--pose: the quaternion's norm is " + offline::format_number(q.norm()) +
                        ", not 1");
     }

@@ -44,42 +44,30 @@ int import_command(std::span<char* const> arguments) {
   offline::MotiveImportOptions options;
   options.left = args.value("--left");
   options.right = args.value("--right");
-  std::vector<std::string> bodies{options.left, options.right};
-  for (const std::string& spec : args.values("--object")) {
-    const std::size_t eq = spec.find('=');
-    offline::MotiveObject o{spec.substr(0, eq), eq == std::string::npos
-                                                    ? offline::object_name_for(spec)
-                                                    : spec.substr(eq + 1)};
-    options.objects.push_back(o);
-    bodies.push_back(o.body);
-  }
+  for (const std::string& spec : args.values("--object"))
+    options.objects.push_back(offline::parse_motive_object(spec));
   options.mapping.rotation = offline::parse_rotation(args.value("--rotation"));
   const std::vector<double> offset = offline::parse_numbers(args.value("--offset"), 3, "--offset");
   options.mapping.offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
   options.max_gap = args.number("--max-gap");
 
-  const offline::MotiveTake take = offline::read_motive_take(args.positionals()[1], bodies);
+  const offline::MotiveTake take =
+      offline::read_motive_take(args.positionals()[1], offline::motive_bodies(options));
   std::cerr << take.source << ": " << take.frame.size() << " frames at "
             << offline::format_number(take.frame_rate) << " Hz, " << take.time.back()
             << " s, units " << take.length_units << "\n";
   offline::DemonstrationSet set = offline::import_motive(take, options);
   if (args.given("--segments")) {
-    std::vector<offline::TimeRange> ranges;
-    if (args.value("--segments") == "auto") {
-      offline::RestRule rule;
-      rule.rest_speed = args.number("--rest-speed");
-      rule.min_rest = args.number("--rest-time");
-      ranges = offline::find_motion_segments(set.demos.front(), rule);
-      if (ranges.empty())
-        throw std::runtime_error("no motion found between rests: nothing to import");
-    } else {
-      ranges = offline::parse_time_ranges(args.value("--segments"));
-    }
+    offline::RestRule rule;
+    rule.rest_speed = args.number("--rest-speed");
+    rule.min_rest = args.number("--rest-time");
+    offline::SegmentedTake segmented = offline::segment_take(set, args.value("--segments"), rule);
+    const std::vector<offline::TimeRange>& ranges = segmented.ranges;
     for (std::size_t i = 0; i < ranges.size(); ++i) {
       std::printf("segment %zu: %.3f - %.3f s (%.3f s)\n", i, ranges[i].begin, ranges[i].end,
                   ranges[i].end - ranges[i].begin);
     }
-    set = offline::split_demonstrations(set, ranges);
+    set = std::move(segmented.set);
   }
   if (args.given("--list-segments")) return 0;
   offline::write_demonstrations(set, args.value("--output"));

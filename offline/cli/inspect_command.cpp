@@ -1,13 +1,14 @@
 #include <cstdio>
 #include <iostream>
 #include <offline/frame_layout.hpp>
+#include <offline/model_file.hpp>
+#include <offline/model_summary.hpp>
 #include <string>
 
 #include <birp/crc32.hpp>
 
 #include "arguments.hpp"
 #include "commands.hpp"
-#include "model_file.hpp"
 
 namespace birp::cli {
 
@@ -42,8 +43,12 @@ void print_section(const char* role, const offline::OfflinePhaseModel<D>& m, boo
 }
 
 template <int D>
-int inspect(const ModelFile& file, const std::string& source, bool components) {
-  const offline::OfflineModel<D> model = load_model<D>(file, source);
+int inspect(const offline::ModelFile& file, const std::string& source, bool components, bool json) {
+  const offline::OfflineModel<D> model = offline::load_model<D>(file, source);
+  if (json) {
+    std::printf("%s\n", offline::model_summary_json<D>(file, model, components).c_str());
+    return 0;
+  }
   const std::string label(model.label.data());
   std::printf("%s: valid birp model blob, format %u.%u, %zu bytes, CRC-32 %08x\n", source.c_str(),
               blob::kVersionMajor, blob::kVersionMinor, file.bytes.size(),
@@ -58,14 +63,7 @@ int inspect(const ModelFile& file, const std::string& source, bool components) {
   print_section<D>("left arm", model.arm[0], components);
   print_section<D>("right arm", model.arm[1], components);
   if (model.has_relative_model) print_section<D>("relative motion", model.relative, components);
-  std::size_t k = model.relative.components;
-  std::size_t p = model.relative.frames;
-  for (const auto& arm : model.arm) {
-    k = std::max(k, arm.components);
-    p = std::max(p, arm.frames);
-  }
-  const bool fits = k <= static_cast<std::size_t>(offline::kRuntimeComponents) &&
-                    p <= static_cast<std::size_t>(offline::kRuntimeFrames);
+  const bool fits = offline::fits_runtime_capacity(model);
   std::printf("runtime default capacity (K <= %d, P <= %d): %s\n", offline::kRuntimeComponents,
               offline::kRuntimeFrames, fits ? "fits" : "EXCEEDED");
   return 0;
@@ -78,14 +76,16 @@ int inspect_command(std::span<char* const> arguments) {
                  "Validates a model blob with the runtime's validator (libbirp read_model_blob)\n"
                  "and prints its header, frames and, with --components, every component. Exit\n"
                  "status 1 and the reason (field, byte offset, section) if it is refused.",
-                 {{"--components", "", "print every component's prior, phase and positions"}}, 1,
-                 1);
+                 {{"--components", "", "print every component's prior, phase and positions"},
+                  {"--json", "", "print one JSON object instead of text"}},
+                 1, 1);
   if (!args.parse(arguments)) return 0;
   const std::string source = args.positionals()[0];
-  const ModelFile file = read_model_file(source);
+  const offline::ModelFile file = offline::read_model_file(source);
   const bool components = args.given("--components");
-  return file.dimension == 2 ? inspect<2>(file, source, components)
-                             : inspect<3>(file, source, components);
+  const bool json = args.given("--json");
+  return file.dimension == 2 ? inspect<2>(file, source, components, json)
+                             : inspect<3>(file, source, components, json);
 }
 
 }  // namespace birp::cli

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <offline/demonstration_file.hpp>
 #include <offline/model_figures.hpp>
+#include <offline/model_file.hpp>
 #include <offline/output_set.hpp>
 #include <offline/task.hpp>
 #include <offline/text_fields.hpp>
@@ -9,7 +10,6 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "distinct_paths.hpp"
-#include "model_file.hpp"
 
 namespace birp::cli {
 
@@ -26,10 +26,10 @@ std::vector<offline::ObjectSpec> object_specs(const offline::Task& task) {
 }
 
 template <int D>
-void add_frame_panels(const ModelFile& file, const std::string& source,
+void add_frame_panels(const offline::ModelFile& file, const std::string& source,
                       const offline::DemonstrationSet& demos,
                       const std::vector<offline::ObjectSpec>& objects, offline::Figure& figure) {
-  const offline::OfflineModel<D> model = load_model<D>(file, source);
+  const offline::OfflineModel<D> model = offline::load_model<D>(file, source);
   for (offline::FigurePanel& p : offline::frame_panels<D>(model, demos, objects))
     figure.panels.push_back(std::move(p));
 }
@@ -63,7 +63,7 @@ int plot_command(std::span<char* const> arguments) {
   std::vector<NamedPath> inputs =
       given_paths(args, {"--demos", "--model", "--task", "--motion", "--baseline"});
   if (args.given("--model") && !args.given("--task")) {
-    inputs.push_back({"--task (default)", model_task_path(args.value("--model"))});
+    inputs.push_back({"--task (default)", offline::model_task_path(args.value("--model"))});
   }
   require_distinct_outputs(inputs, given_paths(args, {"--output"}));
   if (!args.given("--demos") && !args.given("--motion")) {
@@ -82,10 +82,10 @@ int plot_command(std::span<char* const> arguments) {
       const std::string source = args.value("--model");
       const std::filesystem::path task_path = args.given("--task")
                                                   ? std::filesystem::path(args.value("--task"))
-                                                  : model_task_path(source);
+                                                  : offline::model_task_path(source);
       std::vector<offline::ObjectSpec> objects;
       if (std::filesystem::exists(task_path)) objects = object_specs(offline::read_task(task_path));
-      const ModelFile file = read_model_file(source);
+      const offline::ModelFile file = offline::read_model_file(source);
       if (file.dimension != demos.dimension) {
         throw std::runtime_error(source + ": a " + std::to_string(file.dimension) +
                                  "-D model for " + std::to_string(demos.dimension) +

@@ -2,18 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <offline/arm_pose.hpp>
 
 namespace birp::cli {
 
-Eigen::Quaterniond canonical_quaternion(const Mat<double, 3, 3>& rotation) {
-  Eigen::Quaterniond q(rotation);
-  q.normalize();
-  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
-  return q;
-}
-
 nlohmann::json pose_json(const RigidTransform<double>& pose) {
-  const Eigen::Quaterniond q = canonical_quaternion(pose.rotation);
+  const Eigen::Quaterniond q = offline::canonical_quaternion(pose.rotation);
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 3; ++r)
     rows.push_back({pose.rotation(r, 0), pose.rotation(r, 1), pose.rotation(r, 2)});
@@ -25,7 +19,7 @@ nlohmann::json pose_json(const RigidTransform<double>& pose) {
 std::string pose_text(const RigidTransform<double>& pose) {
   // Round-off below the printed digits would print as "-0.000000".
   const auto shown = [](double v) { return std::abs(v) < 5e-7 ? 0.0 : v; };
-  const Eigen::Quaterniond quaternion = canonical_quaternion(pose.rotation);
+  const Eigen::Quaterniond quaternion = offline::canonical_quaternion(pose.rotation);
   const Vec<double, 4> q = quaternion.coeffs().unaryExpr(shown);
   const Vec<double, 3> p = pose.translation.unaryExpr(shown);
   const Mat<double, 3, 3> r = pose.rotation.unaryExpr(shown);

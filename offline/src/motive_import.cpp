@@ -74,6 +74,33 @@ BodyTrack to_robot(const Samples& s, const MotiveTake& take, const RobotMapping&
 
 }  // namespace
 
+MotiveObject parse_motive_object(const std::string& spec) {
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos) return {spec, object_name_for(spec)};
+  return {spec.substr(0, eq), spec.substr(eq + 1)};
+}
+
+std::vector<std::string> motive_bodies(const MotiveImportOptions& options) {
+  std::vector<std::string> bodies{options.left, options.right};
+  for (const MotiveObject& o : options.objects)
+    bodies.push_back(o.body);
+  return bodies;
+}
+
+SegmentedTake segment_take(const DemonstrationSet& take, const std::string& segments,
+                           const RestRule& rule) {
+  SegmentedTake out;
+  if (segments == "auto") {
+    out.ranges = find_motion_segments(take.demos.front(), rule);
+    if (out.ranges.empty())
+      throw std::runtime_error("no motion found between rests: nothing to import");
+  } else {
+    out.ranges = parse_time_ranges(segments);
+  }
+  out.set = split_demonstrations(take, out.ranges);
+  return out;
+}
+
 std::string object_name_for(const std::string& body) {
   std::string name;
   for (const char c : body) {

@@ -1,12 +1,10 @@
 #include <cstdio>
-#include <offline/model_blob_writer.hpp>
+#include <offline/fitted_model.hpp>
 #include <offline/model_figures.hpp>
 #include <offline/paper_experiments.hpp>
 #include <offline/synthetic_demonstrations.hpp>
 
 #include <nlohmann/json.hpp>
-
-#include <birp/model_blob_reader.hpp>
 
 namespace birp::offline {
 
@@ -45,17 +43,9 @@ Status run(const PaperSettings& settings, const std::string& experiment, Coordin
                                           method, settings.sigma_repr, demos);
   FitOptions fit = settings.fit;
   fit.label = experiment + " " + to_string(method);
-  OfflineModel<D> fitted;
-  FitReport report;
-  if (const Status s = fit_bimanual_model<D>(demos, layout, fit, fitted, report); !is_ok(s))
-    return s;
-  std::vector<std::byte> blob;
-  if (const Status s = write_model_blob(fitted, blob); !is_ok(s)) return s;
-  OfflineModel<D> model;
-  if (const BlobReport r = read_model_blob<double, D, kMaxComponents, kMaxFrames>(blob, model);
-      !is_ok(r.status)) {
-    return r.status;
-  }
+  FittedModel<D> fitted;
+  if (const Status s = fit_validated_model<D>(demos, layout, fit, fitted); !is_ok(s)) return s;
+  const OfflineModel<D>& model = fitted.model;
   Task task = mean_task(demos, layout.objects);
   const Eigen::VectorXd meet = settings.meet.size() == D ? settings.meet : meeting_point(D);
   task.end = {meet, meet};
@@ -80,7 +70,7 @@ Status run(const PaperSettings& settings, const std::string& experiment, Coordin
   result.residual = motion.residual;
   result.converged = motion.converged;
   if (artifacts != nullptr) {
-    artifacts->blob = std::move(blob);
+    artifacts->blob = std::move(fitted.blob);
     artifacts->positions = generated;
     artifacts->frame_panels = frame_panels<D>(model, demos, layout.objects);
     artifacts->demonstrations = demos;

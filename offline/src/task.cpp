@@ -1,3 +1,4 @@
+#include <offline/arm_pose.hpp>
 #include <offline/output_set.hpp>
 #include <offline/task.hpp>
 #include <offline/whole_file.hpp>
@@ -125,7 +126,7 @@ Task parse_task(std::string_view text, const std::string& source) {
         if (o.contains("orientation")) {
           const Eigen::VectorXd q = vector_from(
               o.at("orientation"), 4, source + ": object " + object.name + " orientation");
-          if (std::abs(q.norm() - 1.0) > 1e-3) {
+          if (std::abs(q.norm() - 1.0) > kQuaternionNormTolerance) {
             throw std::invalid_argument(source + ": object " + object.name +
                                         " orientation is not a unit quaternion [qx, qy, qz, qw]");
           }
@@ -146,7 +147,7 @@ void write_task(const Task& task, const std::filesystem::path& path) {
   outputs.commit();
 }
 
-void stage_task(const Task& task, const std::filesystem::path& path, OutputSet& outputs) {
+std::string task_json(const Task& task) {
   nlohmann::json j;
   j["dimension"] = task.dimension;
   j["start"] = {{"left", vector_json(task.start[0])}, {"right", vector_json(task.start[1])}};
@@ -158,7 +159,12 @@ void stage_task(const Task& task, const std::filesystem::path& path, OutputSet& 
                             {"position", vector_json(o.position)},
                             {"orientation", {q.x(), q.y(), q.z(), q.w()}}});
   }
-  outputs.stage(path, [&](std::ostream& out) { out << j.dump(1) << '\n'; });
+  return j.dump(1);
+}
+
+void stage_task(const Task& task, const std::filesystem::path& path, OutputSet& outputs) {
+  const std::string text = task_json(task);
+  outputs.stage(path, [&](std::ostream& out) { out << text << '\n'; });
 }
 
 }  // namespace birp::offline

@@ -21,6 +21,11 @@ struct MotiveImportOptions {
   double max_gap = 0.1;  // s: occlusions up to this long are interpolated, longer ones refused
 };
 
+// "BODY" or "BODY=NAME" (`birp import --object`): the object's name is NAME or the body's default.
+[[nodiscard]] MotiveObject parse_motive_object(const std::string& spec);
+// The rigid bodies the options name: left, right, then the objects.
+[[nodiscard]] std::vector<std::string> motive_bodies(const MotiveImportOptions& options);
+
 // The object name a body gets by default: lower case, other characters than letters and digits
 // replaced by '_' ("Box" -> "box", "Cup 2" -> "cup_2").
 [[nodiscard]] std::string object_name_for(const std::string& body);
@@ -59,5 +64,14 @@ struct RestRule {
 // std::invalid_argument for a range outside the take, reversed, or holding fewer than 2 samples.
 [[nodiscard]] DemonstrationSet split_demonstrations(const DemonstrationSet& take,
                                                     const std::vector<TimeRange>& ranges);
+
+// A take imported as one demonstration, split as `segments` says: "auto" (at rests, by `rule`)
+// or time ranges ("0:2.5,3.1:7.5"). Throws std::runtime_error when "auto" finds no motion.
+struct SegmentedTake {
+  DemonstrationSet set;
+  std::vector<TimeRange> ranges;
+};
+[[nodiscard]] SegmentedTake segment_take(const DemonstrationSet& take, const std::string& segments,
+                                         const RestRule& rule);
 
 }  // namespace birp::offline

@@ -50,6 +50,8 @@ struct Task {
 // The same from the file's text; `source` names it in messages.
 [[nodiscard]] Task parse_task(std::string_view text, const std::string& source);
 void write_task(const Task& task, const std::filesystem::path& path);
+// The file's text (what parse_task reads back).
+[[nodiscard]] std::string task_json(const Task& task);
 // The same as one of a command's outputs, written when `outputs` is committed.
 void stage_task(const Task& task, const std::filesystem::path& path, OutputSet& outputs);
 

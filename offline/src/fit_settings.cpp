@@ -1,0 +1,36 @@
+#include <offline/fit_settings.hpp>
+#include <offline/model_capacity.hpp>
+
+#include <birp/model_blob_format.hpp>
+
+namespace birp::offline {
+
+void check_fit_options(const FitOptions& options, double sigma_repr) {
+  const auto require = [](bool ok, const char* setting, const std::string& rule) {
+    if (!ok) throw InvalidSetting(setting, rule);
+  };
+  require(options.em.components >= 1 && options.em.components <= kMaxComponents, "components",
+          "in [1, " + std::to_string(kMaxComponents) + "]");
+  require(
+      options.label.size() < BimanualModel<double, 2, 1, 1>::kLabelSize, "label",
+      "shorter than " + std::to_string(BimanualModel<double, 2, 1, 1>::kLabelSize) + " characters");
+  require(options.samples >= 2 && options.samples <= 65535, "samples", "in [2, 65535]");
+  require(options.em.regularizer >= 0.0, "regularizer", ">= 0");
+  require(options.em.tolerance > 0.0, "tolerance", "> 0");
+  require(options.em.max_iterations >= 1, "max-iterations", ">= 1");
+  const TrackingParameters<double>& t = options.tracking;
+  require(t.control_cost >= blob::kMinControlCost && t.control_cost <= blob::kMaxControlCost,
+          "control-cost", "in [1e-9, 1e6]");
+  require(t.sigma_ctrl >= 0.0 && t.sigma_ctrl <= blob::kMaxWeight, "sigma-ctrl", "in [0, 1e6]");
+  require(t.min_precision >= blob::kMinPrecision && t.min_precision <= blob::kMaxPrecision,
+          "min-precision", "in [1e-12, 1e12]");
+  require(t.max_precision >= t.min_precision && t.max_precision <= blob::kMaxPrecision,
+          "max-precision", "in [min-precision, 1e12]");
+  require(sigma_repr > 0.0 && sigma_repr <= blob::kMaxWeight, "sigma-repr", "in (0, 1e6]");
+}
+
+std::string default_fit_label(Coordination coordination, int components) {
+  return std::string("birp fit ") + to_string(coordination) + " K=" + std::to_string(components);
+}
+
+}  // namespace birp::offline
