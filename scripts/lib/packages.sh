@@ -44,5 +44,12 @@ BIRP_VCAN_PACKAGES=(can-utils python3-can qemu-system-x86 busybox-static cpio ip
 # The fuzz stage (the fuzz preset, tests/fuzz): clang and its libFuzzer and sanitizer runtimes.
 BIRP_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 
+# The Python module and its tests (python/, the python stage): the interpreter's headers, pybind11,
+# numpy (already a test package), pytest, and matplotlib for the examples.
+BIRP_PYTHON_PACKAGES=(python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib)
+
+# By hand only: `pip install --no-build-isolation ./python` (python/setup.py), offline.
+BIRP_PIP_PACKAGES=(python3-pip python3-setuptools python3-wheel)
+
 # By hand only (scripts/tidy): too slow for CI.
 BIRP_TIDY_PACKAGES=(clang-tidy)

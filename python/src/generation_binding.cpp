@@ -1,0 +1,200 @@
+// birp.generate, birp.Motion, the paper's metrics: the same generation as `birp generate`.
+#include <chrono>
+#include <offline/demonstration_file.hpp>
+#include <offline/motion_metrics.hpp>
+#include <offline/paper_experiments.hpp>
+#include <offline/phase_samples.hpp>
+#include <offline/task_motion.hpp>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "bindings.hpp"
+#include "model_handle.hpp"
+#include "numpy_arrays.hpp"
+#include "status_error.hpp"
+
+namespace birp::python {
+
+namespace py = pybind11;
+
+namespace {
+
+// A generated motion: both arms' states [x; xdot] on the model's phase grid.
+struct Motion {
+  int dimension = 0;
+  double time_step = 0.0;
+  std::array<Eigen::MatrixXd, 2> states;  // 2D x T per arm
+  std::string mode;
+  int iterations = 1;
+  double residual = 0.0;
+  bool converged = true;
+  double compute_seconds = 0.0;  // generation alone, in C++
+
+  [[nodiscard]] Eigen::MatrixXd positions(std::size_t arm) const {
+    return states[arm].topRows(dimension);
+  }
+};
+
+Arm arm_named(const std::string& name) {
+  if (name == "left") return Arm::Left;
+  if (name == "right") return Arm::Right;
+  throw py::value_error("'" + name + "' is not an arm (left or right)");
+}
+
+// A task-file dict (what json.load gives for a .task.json), a task file's path, or None for the
+// mean task of a model fitted here.
+offline::Task task_of(const ModelHandle& model, const py::object& task) {
+  if (task.is_none()) {
+    if (!model.task) throw py::value_error("give a task: this model was not fitted here");
+    return *model.task;
+  }
+  if (py::isinstance<py::dict>(task)) {
+    const std::string text = py::module_::import("json").attr("dumps")(task).cast<std::string>();
+    return offline::parse_task(text, "task");
+  }
+  return offline::read_task(task.cast<std::filesystem::path>());
+}
+
+template <int D>
+Motion generate_as(const offline::OfflineModel<D>& model, const offline::Task& task,
+                   const offline::GenerationOptions& options, const offline::Trajectory* leader) {
+  offline::GeneratedMotion<D> generated;
+  const auto begin = std::chrono::steady_clock::now();
+  const Status s = offline::generate_task_motion<D>(model, task, options, leader, generated);
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - begin;
+  if (!is_ok(s)) throw StatusError(s, offline::describe_generation_failure(options.mode, s));
+  Motion out;
+  out.dimension = D;
+  out.time_step = generated.time_step;
+  for (std::size_t h = 0; h < 2; ++h) {
+    out.states[h].resize(2 * D, static_cast<Eigen::Index>(generated.states[h].size()));
+    for (std::size_t t = 0; t < generated.states[h].size(); ++t)
+      out.states[h].col(static_cast<Eigen::Index>(t)) = generated.states[h][t];
+  }
+  out.mode = offline::to_string(options.mode);
+  out.iterations = generated.iterations;
+  out.residual = generated.residual;
+  out.converged = generated.converged;
+  out.compute_seconds = elapsed.count();
+  return out;
+}
+
+Motion generate(const ModelHandle& model, const py::object& task,
+                const std::optional<std::string>& mode, const std::string& leader,
+                const py::object& leader_trajectory, const py::object& leader_time,
+                double tolerance, int max_iterations) {
+  offline::GenerationOptions options;
+  options.mode = mode ? offline::parse_generation_mode(*mode)
+                      : model.visit([](const auto& m) { return offline::default_mode(m); });
+  options.leader = arm_named(leader);
+  options.tolerance = tolerance;
+  options.max_iterations = max_iterations;
+  offline::Trajectory trajectory;
+  if (!leader_trajectory.is_none()) {
+    trajectory.position =
+        columns_from(leader_trajectory, "leader_trajectory", model.dimension(), 2);
+    const Eigen::Index n = trajectory.position.cols();
+    const double dt = model.visit([](const auto& m) { return m.timing.time_step; });
+    const Eigen::VectorXd time =
+        leader_time.is_none()
+            ? Eigen::VectorXd(Eigen::VectorXd::LinSpaced(n, 0.0, dt * double(n - 1)))
+            : vector_from(leader_time, "leader_time", n);
+    trajectory.time.assign(time.data(), time.data() + n);
+  } else if (!leader_time.is_none()) {
+    throw py::value_error("leader_time needs leader_trajectory");
+  }
+  const offline::Task t = task_of(model, task);
+  const offline::Trajectory* given = leader_trajectory.is_none() ? nullptr : &trajectory;
+  return model.visit([&](const auto& m) {
+    constexpr int D = model_dimension_v<decltype(m)>;
+    return generate_as<D>(m, t, options, given);
+  });
+}
+
+py::dict metrics_dict(const offline::MotionMetrics& m) {
+  return py::dict(
+      py::arg("final_gap") = m.final_gap, py::arg("meet_error_left") = m.meet_error_left,
+      py::arg("meet_error_right") = m.meet_error_right, py::arg("relative_rms") = m.relative_rms);
+}
+
+py::dict motion_metrics(const Motion& motion, const py::object& meet,
+                        const offline::DemonstrationSet& demos) {
+  if (demos.dimension != motion.dimension) {
+    throw py::value_error("the demonstrations are " + std::to_string(demos.dimension) +
+                          "-D, the motion " + std::to_string(motion.dimension) + "-D");
+  }
+  const int samples = static_cast<int>(motion.states[0].cols());
+  return metrics_dict(offline::measure_motion(
+      motion.positions(0), motion.positions(1), vector_from(meet, "meet", motion.dimension),
+      offline::mean_relative_position(offline::resample_demonstrations(demos, samples))));
+}
+
+py::dict paper_experiment(const std::string& experiment, const std::string& method) {
+  if (std::find(offline::kPaperExperiments.begin(), offline::kPaperExperiments.end(), experiment) ==
+      offline::kPaperExperiments.end()) {
+    throw py::value_error("unknown experiment '" + experiment +
+                          "' (bezier2d, bezier3d, leader_follower_2d, leader_follower_3d)");
+  }
+  offline::ExperimentResult r;
+  check(offline::run_experiment(offline::default_paper_settings(), experiment,
+                                offline::parse_coordination(method), r),
+        experiment + " " + method);
+  py::dict out = metrics_dict(r.metrics);
+  out["name"] = r.name;
+  out["method"] = offline::to_string(r.method);
+  out["meet"] = r.meet;
+  out["iterations"] = r.iterations;
+  out["residual"] = r.residual;
+  out["converged"] = r.converged;
+  return out;
+}
+
+}  // namespace
+
+void bind_generation(py::module_& m) {
+  const offline::GenerationOptions d;
+  py::class_<Motion>(m, "Motion",
+                     "Both arms' generated states on the model's phase grid: left and right are "
+                     "(T, 2D) arrays [x, xdot], time is (T,).")
+      .def_readonly("dimension", &Motion::dimension)
+      .def_readonly("time_step", &Motion::time_step)
+      .def_property_readonly("time",
+                             [](const Motion& mo) {
+                               const auto n = mo.states[0].cols();
+                               return array_of(Eigen::VectorXd::LinSpaced(
+                                   n, 0.0, mo.time_step * static_cast<double>(n - 1)));
+                             })
+      .def_property_readonly("left", [](const Motion& mo) { return rows_of(mo.states[0]); })
+      .def_property_readonly("right", [](const Motion& mo) { return rows_of(mo.states[1]); })
+      .def_readonly("mode", &Motion::mode)
+      .def_readonly("iterations", &Motion::iterations)
+      .def_readonly("residual", &Motion::residual)
+      .def_readonly("converged", &Motion::converged)
+      .def_readonly("compute_seconds", &Motion::compute_seconds,
+                    "The generation's own time in C++, without the call's overhead.")
+      .def(
+          "save",
+          [](const Motion& mo, const std::filesystem::path& path) {
+            offline::write_demonstrations(
+                offline::as_demonstrations({mo.positions(0), mo.positions(1)}, mo.time_step), path);
+          },
+          py::arg("path"), "Writes the positions as `birp generate -o` does (canonical file).");
+
+  m.def("generate", &generate, py::arg("model"), py::arg("task") = py::none(), py::kw_only(),
+        py::arg("mode") = std::nullopt, py::arg("leader") = "left",
+        py::arg("leader_trajectory") = py::none(), py::arg("leader_time") = py::none(),
+        py::arg("tolerance") = d.tolerance, py::arg("max_iterations") = d.max_iterations,
+        "`birp generate` in-process. task: a task-file dict, a task file's path, or None for\n"
+        "the mean task of a model fitted here. mode: independent, leader-follower, synergistic,\n"
+        "coordinated or all (default: the model's). leader_trajectory: the leader's positions\n"
+        "(n, D), at leader_time (n,) or every model time step.");
+  m.def("motion_metrics", &motion_metrics, py::arg("motion"), py::arg("meet"),
+        py::arg("demonstrations"),
+        "What `birp paper` reports: final_gap, meet_error_left/right (to `meet`), relative_rms\n"
+        "(to the demonstrations' mean left - right displacement at the same phase).");
+  m.def("paper_experiment", &paper_experiment, py::arg("experiment"), py::arg("method"),
+        "One of `birp paper`'s experiments (bezier2d, bezier3d, leader_follower_2d,\n"
+        "leader_follower_3d) with one method (none, repr, ctrl, all): its metrics.");
+}
+
+}  // namespace birp::python

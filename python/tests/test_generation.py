@@ -1,0 +1,95 @@
+import json
+
+import numpy as np
+import pytest
+
+import birp
+
+
+@pytest.fixture
+def fitted(cli, tmp_path):
+    """bezier2d fitted by the CLI with every coordination: model path per method."""
+    cli("synth", "bezier2d", "-o", "b.csv")
+    for method in ("none", "repr", "ctrl", "all"):
+        cli("fit", "b.csv", "-o", f"{method}.birp", "--coordination", method, "--samples", "50")
+    return tmp_path
+
+
+@pytest.mark.parametrize("method,mode", [
+    ("none", "independent"), ("repr", "synergistic"), ("ctrl", "coordinated"), ("all", "all"),
+    ("repr", "leader-follower"),
+])
+def test_motions_are_the_clis(cli, fitted, method, mode):
+    cli("generate", f"{method}.birp", "--task", f"{method}.task.json", "--mode", mode,
+        "--end-left", "5,5", "--end-right", "5,5", "-o", "cli.csv")
+    task = json.loads((fitted / f"{method}.task.json").read_text())
+    task["end"] = {"left": [5, 5], "right": [5, 5]}
+    motion = birp.generate(birp.load(fitted / f"{method}.birp"), task, mode=mode)
+    motion.save(fitted / "py.csv")
+    assert (fitted / "py.csv").read_bytes() == (fitted / "cli.csv").read_bytes()
+    cli_motion = birp.load_demonstrations(fitted / "cli.csv")[0]
+    np.testing.assert_allclose(motion.left[:, :2], cli_motion["left"], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(motion.time, cli_motion["time"], rtol=0, atol=1e-12)
+    assert motion.mode == mode and motion.converged and motion.compute_seconds > 0
+    assert motion.left.shape == (50, 4) and motion.right.shape == (50, 4)
+
+
+def test_a_given_leader_trajectory_is_followed_as_by_the_cli(cli, fitted):
+    leader = np.stack([np.linspace(0, 5, 40), np.linspace(1, 5, 40)], axis=1)
+    demo = birp.Demonstrations([{"time": np.linspace(0, 1.9, 40), "left": leader,
+                                 "right": leader}], dimension=2)
+    demo.save(fitted / "leader.csv")
+    cli("generate", "repr.birp", "--task", "repr.task.json", "--mode", "leader-follower",
+        "--leader-trajectory", "leader.csv", "-o", "cli.csv")
+    model = birp.load(fitted / "repr.birp")
+    motion = birp.generate(model, str(fitted / "repr.task.json"), mode="leader-follower",
+                           leader_trajectory=leader, leader_time=np.linspace(0, 1.9, 40))
+    motion.save(fitted / "py.csv")
+    assert (fitted / "py.csv").read_bytes() == (fitted / "cli.csv").read_bytes()
+
+
+def test_bad_requests_are_refused():
+    model = birp.fit(birp.synthesize("bezier2d"), samples=50)
+    with pytest.raises(ValueError, match="the task is 3-D, the model 2-D"):
+        birp.generate(model, {"dimension": 3, "start": {"left": [0, 0, 0], "right": [0, 0, 0]},
+                              "end": {"left": [1, 1, 1], "right": [1, 1, 1]}, "objects": []})
+    with pytest.raises(ValueError, match="leader-follower"):
+        birp.generate(model, leader_trajectory=np.zeros((10, 2)), mode="synergistic")
+    with pytest.raises(ValueError, match="mode"):
+        birp.generate(model, mode="telekinesis")
+    with pytest.raises(ValueError, match=r"leader_trajectory: expected shape \(n, 2\)"):
+        birp.generate(model, leader_trajectory=np.zeros((10, 3)), mode="leader-follower")
+    far = model.task
+    far["end"]["left"] = [1e9, 0]
+    with pytest.raises(birp.Error, match="generation") as error:
+        birp.generate(model, far)
+    assert error.value.status in (birp.Status.InvalidArgument, birp.Status.NonFinite)
+    with pytest.raises(ValueError, match="give a task"):
+        birp.generate(birp.Model.from_bytes(model.blob))
+
+
+def test_the_metrics_are_the_papers(cli, tmp_path):
+    cli("paper", "--out", "paper")
+    reported = json.loads((tmp_path / "paper" / "paper.json").read_text())["experiments"]
+    for row in reported:
+        mine = birp.paper_experiment(row["name"], row["method"])
+        for key in ("final_gap", "meet_error_left", "meet_error_right", "relative_rms"):
+            assert mine[key] == pytest.approx(row[key], rel=1e-12, abs=1e-12), (row["name"], key)
+        assert mine["iterations"] == row["iterations"]
+    with pytest.raises(ValueError, match="unknown experiment"):
+        birp.paper_experiment("bezier4d", "all")
+
+
+def test_motion_metrics_measure_a_motion_against_its_demonstrations():
+    demos = birp.synthesize("bezier2d")
+    model = birp.fit(demos, samples=50, coordination="ctrl")
+    task = model.task
+    task["end"] = {"left": [5, 5], "right": [5, 5]}
+    motion = birp.generate(model, task)
+    m = birp.motion_metrics(motion, [5, 5], demos)
+    left, right = motion.left[-1, :2], motion.right[-1, :2]
+    assert m["final_gap"] == pytest.approx(np.linalg.norm(left - right), abs=1e-15)
+    assert m["meet_error_left"] == pytest.approx(np.linalg.norm(left - [5, 5]), abs=1e-15)
+    assert 0 < m["relative_rms"] < 1
+    with pytest.raises(ValueError, match=r"meet: expected shape \(2,\)"):
+        birp.motion_metrics(motion, [5, 5, 5], demos)
