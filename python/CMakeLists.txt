@@ -25,7 +25,8 @@ pybind11_add_module(birp_python MODULE
   src/model_binding.cpp
   src/module.cpp
   src/numpy_arrays.cpp
-  src/status_error.cpp)
+  src/status_error.cpp
+  src/task_argument.cpp)
 target_link_libraries(birp_python PRIVATE birp_offline birp_runtime birp_warnings)
 # The static libraries go into a shared object.
 set_target_properties(birp birp_offline birp_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -51,6 +52,6 @@ if(BIRP_BUILD_TESTS)
     add_test(NAME python.${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
     set_tests_properties(python.${name} PROPERTIES LABELS python ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BIRP_CLI=$<TARGET_FILE:birp_cli>;BIRP_SHARED_DIR=${BIRP_SHARED_DIR};PYTHONDONTWRITEBYTECODE=1")
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BIRP_CLI=$<TARGET_FILE:birp_cli>;BIRP_SHARED_DIR=${BIRP_SHARED_DIR};BIRP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()

@@ -13,7 +13,8 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 class CMakeBuild(build_ext):
     def build_extension(self, ext):
-        build = pathlib.Path(self.build_temp).resolve() / "cmake"
+        # BIRP_PIP_BUILD_DIR: where the CMake build goes instead of setuptools' build folder.
+        build = pathlib.Path(os.environ.get("BIRP_PIP_BUILD_DIR", self.build_temp)).resolve() / "cmake"
         subprocess.run(["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
                         "-DBIRP_BUILD_PYTHON=ON", "-DBIRP_BUILD_TESTS=OFF",
                         "-DBIRP_BUILD_BENCHMARKS=OFF", f"-DPython3_EXECUTABLE={sys.executable}"],

@@ -10,6 +10,7 @@
 #include "model_handle.hpp"
 #include "numpy_arrays.hpp"
 #include "status_error.hpp"
+#include "task_argument.hpp"
 
 namespace birp::python {
 
@@ -25,14 +26,7 @@ std::uint64_t monotonic_ns() {
 }
 
 CuriController::Task controller_task(const py::object& task) {
-  offline::Task t;
-  if (py::isinstance<py::dict>(task)) {
-    t = offline::parse_task(py::module_::import("json").attr("dumps")(task).cast<std::string>(),
-                            "task");
-  } else {
-    t = offline::read_task(task.cast<std::string>());
-  }
-  const offline::OfflineTask<3> frames = offline::to_task_parameters<3>(t);
+  const offline::OfflineTask<3> frames = offline::to_task_parameters<3>(task_from(task));
   CuriController::Task out;
   if (frames.object_count > static_cast<std::size_t>(CuriController::Task::kMaxObjects)) {
     throw py::value_error("the controller takes at most " +

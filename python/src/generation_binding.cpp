@@ -12,6 +12,7 @@
 #include "model_handle.hpp"
 #include "numpy_arrays.hpp"
 #include "status_error.hpp"
+#include "task_argument.hpp"
 
 namespace birp::python {
 
@@ -41,18 +42,11 @@ Arm arm_named(const std::string& name) {
   throw py::value_error("'" + name + "' is not an arm (left or right)");
 }
 
-// A task-file dict (what json.load gives for a .task.json), a task file's path, or None for the
-// mean task of a model fitted here.
+// A task (task_from), or None for the mean task of a model fitted here.
 offline::Task task_of(const ModelHandle& model, const py::object& task) {
-  if (task.is_none()) {
-    if (!model.task) throw py::value_error("give a task: this model was not fitted here");
-    return *model.task;
-  }
-  if (py::isinstance<py::dict>(task)) {
-    const std::string text = py::module_::import("json").attr("dumps")(task).cast<std::string>();
-    return offline::parse_task(text, "task");
-  }
-  return offline::read_task(task.cast<std::filesystem::path>());
+  if (!task.is_none()) return task_from(task);
+  if (!model.task) throw py::value_error("give a task: this model was not fitted here");
+  return *model.task;
 }
 
 template <int D>

@@ -24,6 +24,8 @@ def test_a_model_fitted_here_is_byte_identical_to_birp_fits(cli, tmp_path, kind,
     assert (tmp_path / "py.birp").read_bytes() == (tmp_path / "cli.birp").read_bytes()
     assert model.blob == (tmp_path / "cli.birp").read_bytes()
     assert model.task == json.loads((tmp_path / "cli.task.json").read_text())
+    model.save_task(tmp_path / "py.task.json")
+    assert (tmp_path / "py.task.json").read_bytes() == (tmp_path / "cli.task.json").read_bytes()
     # The same from Demonstrations held in memory.
     assert birp.fit(birp.load_demonstrations(tmp_path / "demos.csv"), **options).blob == model.blob
 
@@ -34,6 +36,8 @@ def test_load_save_and_inspect_agree_with_the_cli(cli, tmp_path):
     model = birp.load(tmp_path / "b.birp")
     assert model.dimension == 3 and model.label == "birp fit all K=5"
     assert model.task is None and model.fit_report == {}
+    with pytest.raises(ValueError, match="no task"):
+        model.save_task(tmp_path / "t.json")
     for components in (False, True):
         args = ["inspect", "b.birp", "--json"] + (["--components"] if components else [])
         assert model.inspect(components=components) == json.loads(cli(*args).stdout)

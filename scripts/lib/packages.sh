@@ -45,11 +45,10 @@ BIRP_VCAN_PACKAGES=(can-utils python3-can qemu-system-x86 busybox-static cpio ip
 BIRP_FUZZ_PACKAGES=(clang libclang-rt-14-dev)
 
 # The Python module and its tests (python/, the python stage): the interpreter's headers, pybind11,
-# numpy (already a test package), pytest, and matplotlib for the examples.
-BIRP_PYTHON_PACKAGES=(python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib)
-
-# By hand only: `pip install --no-build-isolation ./python` (python/setup.py), offline.
-BIRP_PIP_PACKAGES=(python3-pip python3-setuptools python3-wheel)
+# numpy (already a test package), pytest, matplotlib for the examples, and pip, setuptools, wheel
+# and venv for `pip install ./python` (python/setup.py) into a venv, offline.
+BIRP_PYTHON_PACKAGES=(python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+                      python3-pip python3-setuptools python3-wheel python3-venv)
 
 # By hand only (scripts/tidy): too slow for CI.
 BIRP_TIDY_PACKAGES=(clang-tidy)

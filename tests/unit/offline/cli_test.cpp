@@ -1,4 +1,5 @@
 // `birp` as a user runs it: exit statuses, messages, and what is (not) written.
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -391,6 +392,30 @@ TEST(Cli, InspectRefusesCorruptBlobsAndFitWarnsBeyondTheRuntimesCapacity) {
   r = birp(dir, "inspect b.csv");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("bad magic"), std::string::npos) << r.err;
+}
+
+TEST(Cli, InspectJsonSaysWhatTheTextSays) {
+  const TempDir dir;
+  ASSERT_EQ(birp(dir, "synth bezier3d -o b.csv").status, 0);
+  ASSERT_EQ(birp(dir, "fit b.csv -o b.birp --samples 50 --coordination all --components 3").status,
+            0);
+  const CliRun text = birp(dir, "inspect b.birp");
+  const CliRun json = birp(dir, "inspect b.birp --json --components");
+  ASSERT_EQ(json.status, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["label"], "birp fit all K=3");
+  EXPECT_EQ(j["dimension"], 3);
+  EXPECT_EQ(j["bytes"], read(dir / "b.birp").size());
+  char crc[16];
+  std::snprintf(crc, sizeof crc, "CRC-32 %08x", j["crc32"].get<unsigned>());
+  EXPECT_NE(text.out.find(crc), std::string::npos) << text.out;
+  EXPECT_EQ(j["timing"]["phase_samples"], 50);
+  EXPECT_EQ(j["left"]["frames"], nlohmann::json({"start", "end", "relative (weight 20)"}));
+  EXPECT_EQ(j["relative"]["component"].size(), 3U);
+  EXPECT_EQ(j["right"]["component"][0]["in_frames"][0]["position"].size(), 3U);
+  EXPECT_TRUE(j["fits_runtime_capacity"]);
+  EXPECT_FALSE(
+      nlohmann::json::parse(birp(dir, "inspect b.birp --json").out)["left"].contains("component"));
 }
 
 TEST(Cli, PaperWritesTheTableJsonFiguresAndModels) {

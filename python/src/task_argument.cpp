@@ -1,0 +1,17 @@
+#include "task_argument.hpp"
+
+#include <pybind11/stl/filesystem.h>
+
+namespace birp::python {
+
+namespace py = pybind11;
+
+offline::Task task_from(const py::object& task) {
+  if (py::isinstance<py::dict>(task)) {
+    const std::string text = py::module_::import("json").attr("dumps")(task).cast<std::string>();
+    return offline::parse_task(text, "task");
+  }
+  return offline::read_task(task.cast<std::filesystem::path>());
+}
+
+}  // namespace birp::python
