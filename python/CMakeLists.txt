@@ -25,6 +25,7 @@ pybind11_add_module(birp_python MODULE
   src/model_binding.cpp
   src/module.cpp
   src/numpy_arrays.cpp
+  src/robot_setup.cpp
   src/status_error.cpp
   src/task_argument.cpp)
 target_link_libraries(birp_python PRIVATE birp_offline birp_runtime birp_warnings)

@@ -30,9 +30,7 @@ void fit_and_stage(const offline::DemonstrationSet& set, const offline::FrameLay
   };
   offline::FittedModel<D> fitted;
   if (const Status s = offline::fit_validated_model<D>(set, layout, fit, fitted); !is_ok(s)) {
-    throw std::runtime_error(
-        std::string("fitting failed: ") +
-        (is_ok(fitted.validation.status) ? to_string(s) : offline::describe(fitted.validation)));
+    throw std::runtime_error(offline::describe_fit_failure(s, fitted.validation));
   }
   const char* names[] = {"left", "right", "relative"};
   for (std::size_t role = 0; role < (fitted.model.has_relative_model ? 3U : 2U); ++role) {

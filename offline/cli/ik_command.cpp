@@ -39,13 +39,8 @@ IkTarget<double> read_target(const Arguments& args, const ArmSelection& arm) {
   return {in_base.translation, in_base.rotation, count == 7};
 }
 
-// "1.46 m" or "1.46 m, 0.02 rad": what is left of the error (the orientation's only when it is
-// constrained).
 std::string describe_error(const IkResult<double, curi::kArmJoints>& result, bool with_angle) {
-  char text[64];
-  std::snprintf(text, sizeof text, with_angle ? "%.3g m, %.3g rad" : "%.3g m",
-                result.position_error, result.orientation_error);
-  return text;
+  return offline::describe_ik_error(result.position_error, result.orientation_error, with_angle);
 }
 
 void print_result(const ArmSelection& arm, const IkTarget<double>& target, bool converged,
@@ -113,8 +108,9 @@ int ik_command(std::span<char* const> arguments) {
   const IkTarget<double> target = read_target(args, arm);
   IkOptions<double, curi::kArmJoints> ik;
   ik.max_iterations = args.integer("--iterations");
-  if (ik.max_iterations < 1 || ik.max_iterations > 100000) {
-    throw UsageError("--iterations must be in [1, 100000]");
+  if (ik.max_iterations < 1 || ik.max_iterations > offline::kMaxIkIterations) {
+    throw UsageError("--iterations must be in [1, " + std::to_string(offline::kMaxIkIterations) +
+                     "]");
   }
   ik.posture = read_joint_angles(args, "--seed", arm);
   ik.use_posture = true;

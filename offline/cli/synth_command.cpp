@@ -13,27 +13,27 @@ int synth_command(std::span<char* const> arguments) {
                  "curves in 2-D or 3-D (method.md section 9), or the two real task types in\n"
                  "CURI's workspace: pouring (leader-follower, object cup) and box carrying\n"
                  "(synergistic, object box).",
-                 {{"--demos", "N", "demonstrations (pouring, box)", "6"},
-                  {"--seed", "S", "random seed (pouring, box)", "1"},
+                 {{"--demos", "N", "demonstrations (pouring, box)",
+                   std::to_string(offline::kDefaultSyntheticDemos)},
+                  {"--seed", "S", "random seed (pouring, box)",
+                   std::to_string(offline::kDefaultSyntheticSeed)},
                   {"--output", "OUT", "demonstrations to write (.csv or .npy)", "", "-o"}},
                  1, 1);
   if (!args.parse(arguments)) return 0;
   if (!args.given("--output")) throw UsageError("--output is required");
   const std::string& kind = args.positionals()[0];
   const auto seed = static_cast<std::uint64_t>(args.integer("--seed"));
-  offline::DemonstrationSet set;
-  if (kind == "bezier2d" || kind == "bezier3d") {
+  if (offline::is_fixed_synthetic_set(kind)) {
     // The paper's fixed set: an option that could not change it must not look as if it did.
     for (const char* option : {"--demos", "--seed"}) {
       if (args.given(option)) throw UsageError(std::string(option) + " is for pouring and box");
     }
-    set = offline::bezier_demonstrations(kind == "bezier2d" ? 2 : 3);
-  } else if (kind == "pouring") {
-    set = offline::pouring_demonstrations(args.integer("--demos"), seed);
-  } else if (kind == "box") {
-    set = offline::box_carrying_demonstrations(args.integer("--demos"), seed);
-  } else {
-    throw UsageError("unknown kind '" + kind + "' (bezier2d, bezier3d, pouring, box)");
+  }
+  offline::DemonstrationSet set;
+  try {
+    set = offline::synthetic_demonstrations(kind, args.integer("--demos"), seed);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
   offline::write_demonstrations(set, args.value("--output"));
   std::cerr << "wrote " << set.demos.size() << " " << kind << " demonstration(s) to "

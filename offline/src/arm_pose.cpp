@@ -1,3 +1,4 @@
+#include <cstdio>
 #include <offline/arm_pose.hpp>
 #include <offline/text_fields.hpp>
 
@@ -11,6 +12,14 @@ std::string outside(double value, const char* name, double lower, double upper) 
 }
 
 }  // namespace
+
+std::string describe_ik_error(double position_error, double orientation_error,
+                              bool with_orientation) {
+  char text[64];
+  std::snprintf(text, sizeof text, with_orientation ? "%.3g m, %.3g rad" : "%.3g m", position_error,
+                orientation_error);
+  return text;
+}
 
 Eigen::Quaterniond canonical_quaternion(const Mat<double, 3, 3>& rotation) {
   Eigen::Quaterniond q(rotation);

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <offline/fit_settings.hpp>
 #include <offline/model_capacity.hpp>
 
@@ -14,6 +15,9 @@ void check_fit_options(const FitOptions& options, double sigma_repr) {
   require(
       options.label.size() < BimanualModel<double, 2, 1, 1>::kLabelSize, "label",
       "shorter than " + std::to_string(BimanualModel<double, 2, 1, 1>::kLabelSize) + " characters");
+  require(std::all_of(options.label.begin(), options.label.end(),
+                      [](char c) { return c >= ' ' && c <= '~'; }),
+          "label", "printable ASCII");
   require(options.samples >= 2 && options.samples <= 65535, "samples", "in [2, 65535]");
   require(options.em.regularizer >= 0.0, "regularizer", ">= 0");
   require(options.em.tolerance > 0.0, "tolerance", "> 0");

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <offline/motion_metrics.hpp>
+#include <offline/phase_samples.hpp>
 
 namespace birp::offline {
 
@@ -14,6 +15,14 @@ MotionMetrics measure_motion(const Eigen::MatrixXd& left, const Eigen::MatrixXd&
   const Eigen::MatrixXd error = (left - right) - demonstrated_relative;
   m.relative_rms = std::sqrt(error.colwise().squaredNorm().mean());
   return m;
+}
+
+MotionMetrics measure_against_demonstrations(const std::array<Eigen::MatrixXd, 2>& positions,
+                                             const Eigen::VectorXd& meet,
+                                             const DemonstrationSet& demos) {
+  const auto samples = static_cast<int>(positions[0].cols());
+  return measure_motion(positions[0], positions[1], meet,
+                        mean_relative_position(resample_demonstrations(demos, samples)));
 }
 
 }  // namespace birp::offline

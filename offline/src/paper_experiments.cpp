@@ -60,12 +60,10 @@ Status run(const PaperSettings& settings, const std::string& experiment, Coordin
   }
   const std::array<Eigen::MatrixXd, 2> generated{positions(motion, Arm::Left),
                                                  positions(motion, Arm::Right)};
-  const Eigen::MatrixXd relative =
-      mean_relative_position(resample_demonstrations(demos, model.timing.phase_samples));
   result.name = experiment;
   result.meet.assign(meet.data(), meet.data() + meet.size());
   result.method = method;
-  result.metrics = measure_motion(generated[0], generated[1], meet, relative);
+  result.metrics = measure_against_demonstrations(generated, meet, demos);
   result.iterations = motion.iterations;
   result.residual = motion.residual;
   result.converged = motion.converged;

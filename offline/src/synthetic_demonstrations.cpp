@@ -227,4 +227,15 @@ DemonstrationSet box_carrying_demonstrations(int count, std::uint64_t seed) {
   return set;
 }
 
+bool is_fixed_synthetic_set(const std::string& kind) {
+  return kind == "bezier2d" || kind == "bezier3d";
+}
+
+DemonstrationSet synthetic_demonstrations(const std::string& kind, int count, std::uint64_t seed) {
+  if (is_fixed_synthetic_set(kind)) return bezier_demonstrations(kind == "bezier2d" ? 2 : 3);
+  if (kind == "pouring") return pouring_demonstrations(count, seed);
+  if (kind == "box") return box_carrying_demonstrations(count, seed);
+  throw std::invalid_argument("unknown kind '" + kind + "' (bezier2d, bezier3d, pouring, box)");
+}
+
 }  // namespace birp::offline

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <offline/csv_table.hpp>
 #include <offline/demonstration_file.hpp>
 #include <offline/output_set.hpp>
@@ -12,6 +13,25 @@ namespace {
 const std::vector<std::string> kLeaderColumns{"time", "x", "y", "z", "qx", "qy", "qz", "qw"};
 }  // namespace
 
+void check_trajectory(const Trajectory& trajectory, const std::string& source, int first_line) {
+  const std::vector<double>& time = trajectory.time;
+  if (time.size() < 2) throw std::invalid_argument(source + ": fewer than 2 samples");
+  if (trajectory.position.cols() != static_cast<Eigen::Index>(time.size())) {
+    throw std::invalid_argument(source + ": " + std::to_string(trajectory.position.cols()) +
+                                " positions for " + std::to_string(time.size()) + " times");
+  }
+  for (std::size_t t = 0; t < time.size(); ++t) {
+    const std::string where = source + (first_line > 0 ? ":" : " sample ") +
+                              std::to_string(t + static_cast<std::size_t>(std::max(first_line, 0)));
+    if (!std::isfinite(time[t]) || (t > 0 && !(time[t] > time[t - 1]))) {
+      throw std::invalid_argument(where + ": time is not finite and strictly increasing");
+    }
+    if (!trajectory.position.col(static_cast<Eigen::Index>(t)).allFinite()) {
+      throw std::invalid_argument(where + ": non-finite position");
+    }
+  }
+}
+
 Trajectory read_leader_trajectory(const std::filesystem::path& path, Arm arm, int dimension) {
   Trajectory out;
   const std::string source = path.string();
@@ -21,14 +41,7 @@ Trajectory read_leader_trajectory(const std::filesystem::path& path, Arm arm, in
       if (dimension != 3 && dimension != 2) throw std::invalid_argument("dimension 2 or 3");
       out.time.assign(table.values.col(0).data(), table.values.col(0).data() + table.values.rows());
       out.position = table.values.middleCols(1, dimension).transpose();
-      for (std::size_t t = 1; t < out.time.size(); ++t) {
-        if (!(out.time[t] > out.time[t - 1])) {
-          throw std::invalid_argument(source + ":" + std::to_string(t + 2) +
-                                      ": time is not strictly increasing");
-        }
-      }
-      if (out.time.size() < 2) throw std::invalid_argument(source + ": fewer than 2 samples");
-      if (!out.position.allFinite()) throw std::invalid_argument(source + ": non-finite position");
+      check_trajectory(out, source, 2);
       return out;
     }
   }

@@ -22,8 +22,8 @@ model.save(f"{out}/pouring.birp")
 # Serve the cup 14 cm further away: the cup, and the leader's end, move.
 task = model.task
 shift = np.array([0.0, -0.14, 0.0])
-task["end"]["left"] = list(np.array(task["end"]["left"]) + shift)
-task["objects"][0]["position"] = list(np.array(task["objects"][0]["position"]) + shift)
+task["end"]["left"] = np.array(task["end"]["left"]) + shift  # numpy arrays are fine here
+task["objects"][0]["position"] = np.array(task["objects"][0]["position"]) + shift
 original = birp.generate(model, mode="leader-follower")
 moved = birp.generate(model, task, mode="leader-follower")
 moved.save(f"{out}/pouring_motion.csv")

@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "model_handle.hpp"
 #include "numpy_arrays.hpp"
+#include "robot_setup.hpp"
 #include "status_error.hpp"
 #include "task_argument.hpp"
 
@@ -59,7 +60,8 @@ class PyController {
   PyController(const ModelHandle& model, const py::object& task, const std::string& mode,
                const std::string& follower, std::size_t horizon, double control_period,
                bool use_relative_frame, bool refactorize_every_cycle, double stale_timeout,
-               double max_leader_speed)
+               double max_leader_speed, const std::string& mount,
+               const std::array<double, 3>& torso, const std::string& tool)
       : controller_(std::make_unique<CuriController>()) {
     if (model.dimension() != 3) throw py::value_error("the controller takes 3-D models");
     runtime::ControllerConfig<double, curi::kArmJoints> config = runtime::curi_default_config();
@@ -70,17 +72,14 @@ class PyController {
     } else {
       throw py::value_error("mode: '" + mode + "' (leader-follower or synergistic)");
     }
-    if (follower != "left" && follower != "right") {
-      throw py::value_error("follower: '" + follower + "' (left or right)");
-    }
-    config.follower = follower == "left" ? Arm::Left : Arm::Right;
+    config.follower = side_named("follower", follower) == curi::Side::Left ? Arm::Left : Arm::Right;
     config.horizon = horizon;
     config.control_period = control_period;
     config.use_relative_frame = use_relative_frame;
     config.refactorize_every_cycle = refactorize_every_cycle;
     config.stale_timeout = stale_timeout;
     config.max_leader_speed = max_leader_speed;
-    check(runtime::make_curi_chains({}, chains_), "CURI's arm chains");
+    check(runtime::make_curi_chains(robot_setup(mount, torso, tool), chains_), "CURI's arm chains");
     const BlobReport report =
         controller_->configure(model.file.bytes, controller_task(task), config, chains_);
     if (!is_ok(report.status)) {
@@ -148,17 +147,22 @@ void bind_controller(py::module_& m) {
       m, "Controller",
       "The runtime's controller for CURI (default build: K <= 8, P <= 4, horizon <= 100),\n"
       "configured with a 3-D model and a task, then stepped: start() where the arms are, cycle()\n"
-      "once per control period. What birp-runtime runs, without the bus.")
+      "once per control period: the controller birp-runtime runs, without the bus. Its\n"
+      "control_period defaults to the controller's 1 ms; birp-runtime's cycle is 4 ms\n"
+      "(its --cycle-us 4000).")
       .def(py::init<const ModelHandle&, const py::object&, const std::string&, const std::string&,
-                    std::size_t, double, bool, bool, double, double>(),
+                    std::size_t, double, bool, bool, double, double, const std::string&,
+                    const std::array<double, 3>&, const std::string&>(),
            py::arg("model"), py::arg("task"), py::kw_only(), py::arg("mode") = "leader-follower",
            py::arg("follower") = "right", py::arg("horizon") = d.horizon,
            py::arg("control_period") = d.control_period,
            py::arg("use_relative_frame") = d.use_relative_frame,
            py::arg("refactorize_every_cycle") = d.refactorize_every_cycle,
            py::arg("stale_timeout") = d.stale_timeout,
-           py::arg("max_leader_speed") = d.max_leader_speed,
-           "task: a task-file dict or path. Raises birp.Error when the model or the settings are\n"
+           py::arg("max_leader_speed") = d.max_leader_speed, py::arg("mount") = "v2",
+           py::arg("torso") = std::array<double, 3>{0.0, 0.0, 0.0}, py::arg("tool") = "tcp",
+           "task: a task-file dict or path; mount, torso, tool: the robot as birp.fk takes it\n"
+           "(birp-runtime's defaults). Raises birp.Error when the model or the settings are\n"
            "refused (e.g. 'CapacityExceeded' beyond the default build).")
       .def("start", &PyController::start, py::arg("left") = py::none(),
            py::arg("right") = py::none(),

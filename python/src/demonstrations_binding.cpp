@@ -124,14 +124,16 @@ DemonstrationSet import_motive_file(const std::filesystem::path& path, const std
     options.objects.push_back(offline::parse_motive_object(spec));
   options.mapping.rotation = offline::parse_rotation(rotation);
   if (offset.size() != 3) throw py::value_error("offset: expected 3 numbers (x, y, z)");
-  options.mapping.offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
-  options.max_gap = max_gap;
+  options.mapping.offset =
+      Eigen::Vector3d(finite_number(offset[0], "offset"), finite_number(offset[1], "offset"),
+                      finite_number(offset[2], "offset"));
+  options.max_gap = finite_number(max_gap, "max_gap");
   const offline::MotiveTake take = offline::read_motive_take(path, offline::motive_bodies(options));
   DemonstrationSet set = offline::import_motive(take, options);
   if (!segments) return set;
   offline::RestRule rule;
-  rule.rest_speed = rest_speed;
-  rule.min_rest = rest_time;
+  rule.rest_speed = finite_number(rest_speed, "rest_speed");
+  rule.min_rest = finite_number(rest_time, "rest_time");
   return offline::segment_take(set, *segments, rule).set;
 }
 
@@ -221,17 +223,19 @@ void bind_demonstrations(py::module_& m) {
         "'B:E,...' (s).");
   m.def(
       "synthesize",
-      [](const std::string& kind, int demos, std::uint64_t seed) {
-        if (kind == "bezier2d" || kind == "bezier3d") {
-          return offline::bezier_demonstrations(kind == "bezier2d" ? 2 : 3);
+      [](const std::string& kind, std::optional<int> demos, std::optional<std::uint64_t> seed) {
+        // The paper's fixed sets: an argument that could not change them must not look as if it
+        // did.
+        if (offline::is_fixed_synthetic_set(kind) && (demos || seed)) {
+          throw py::value_error("demos and seed are for pouring and box");
         }
-        if (kind == "pouring") return offline::pouring_demonstrations(demos, seed);
-        if (kind == "box") return offline::box_carrying_demonstrations(demos, seed);
-        throw py::value_error("unknown kind '" + kind + "' (bezier2d, bezier3d, pouring, box)");
+        return offline::synthetic_demonstrations(kind,
+                                                 demos.value_or(offline::kDefaultSyntheticDemos),
+                                                 seed.value_or(offline::kDefaultSyntheticSeed));
       },
-      py::arg("kind"), py::arg("demos") = 6, py::arg("seed") = 1,
-      "The synthetic demonstrations of `birp synth`: bezier2d, bezier3d (the paper's), pouring,\n"
-      "box.");
+      py::arg("kind"), py::arg("demos") = std::nullopt, py::arg("seed") = std::nullopt,
+      "The synthetic demonstrations of `birp synth`: bezier2d, bezier3d (the paper's), pouring\n"
+      "and box (demos, seed: default 6, 1).");
 }
 
 }  // namespace birp::python

@@ -3,7 +3,6 @@
 #include <offline/demonstration_file.hpp>
 #include <offline/motion_metrics.hpp>
 #include <offline/paper_experiments.hpp>
-#include <offline/phase_samples.hpp>
 #include <offline/task_motion.hpp>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -81,7 +80,7 @@ Motion generate(const ModelHandle& model, const py::object& task,
   options.mode = mode ? offline::parse_generation_mode(*mode)
                       : model.visit([](const auto& m) { return offline::default_mode(m); });
   options.leader = arm_named(leader);
-  options.tolerance = tolerance;
+  options.tolerance = finite_number(tolerance, "tolerance");
   options.max_iterations = max_iterations;
   offline::Trajectory trajectory;
   if (!leader_trajectory.is_none()) {
@@ -94,6 +93,7 @@ Motion generate(const ModelHandle& model, const py::object& task,
             ? Eigen::VectorXd(Eigen::VectorXd::LinSpaced(n, 0.0, dt * double(n - 1)))
             : vector_from(leader_time, "leader_time", n);
     trajectory.time.assign(time.data(), time.data() + n);
+    offline::check_trajectory(trajectory, "leader_trajectory");
   } else if (!leader_time.is_none()) {
     throw py::value_error("leader_time needs leader_trajectory");
   }
@@ -117,10 +117,9 @@ py::dict motion_metrics(const Motion& motion, const py::object& meet,
     throw py::value_error("the demonstrations are " + std::to_string(demos.dimension) +
                           "-D, the motion " + std::to_string(motion.dimension) + "-D");
   }
-  const int samples = static_cast<int>(motion.states[0].cols());
-  return metrics_dict(offline::measure_motion(
-      motion.positions(0), motion.positions(1), vector_from(meet, "meet", motion.dimension),
-      offline::mean_relative_position(offline::resample_demonstrations(demos, samples))));
+  return metrics_dict(
+      offline::measure_against_demonstrations({motion.positions(0), motion.positions(1)},
+                                              vector_from(meet, "meet", motion.dimension), demos));
 }
 
 py::dict paper_experiment(const std::string& experiment, const std::string& method) {
@@ -129,9 +128,16 @@ py::dict paper_experiment(const std::string& experiment, const std::string& meth
     throw py::value_error("unknown experiment '" + experiment +
                           "' (bezier2d, bezier3d, leader_follower_2d, leader_follower_3d)");
   }
+  const offline::Coordination coordination = offline::parse_coordination(method);
+  const std::vector<offline::Coordination> methods = offline::paper_methods(experiment);
+  if (std::find(methods.begin(), methods.end(), coordination) == methods.end()) {
+    std::string names;
+    for (const offline::Coordination c : methods)
+      names.append(names.empty() ? "" : ", ").append(offline::to_string(c));
+    throw py::value_error(experiment + " is run with " + names + ", not " + method);
+  }
   offline::ExperimentResult r;
-  check(offline::run_experiment(offline::default_paper_settings(), experiment,
-                                offline::parse_coordination(method), r),
+  check(offline::run_experiment(offline::default_paper_settings(), experiment, coordination, r),
         experiment + " " + method);
   py::dict out = metrics_dict(r.metrics);
   out["name"] = r.name;
@@ -154,9 +160,11 @@ void bind_generation(py::module_& m) {
       .def_readonly("time_step", &Motion::time_step)
       .def_property_readonly("time",
                              [](const Motion& mo) {
-                               const auto n = mo.states[0].cols();
-                               return array_of(Eigen::VectorXd::LinSpaced(
-                                   n, 0.0, mo.time_step * static_cast<double>(n - 1)));
+                               // t dt, as birp generate writes it.
+                               Eigen::VectorXd time(mo.states[0].cols());
+                               for (Eigen::Index t = 0; t < time.size(); ++t)
+                                 time[t] = static_cast<double>(t) * mo.time_step;
+                               return array_of(time);
                              })
       .def_property_readonly("left", [](const Motion& mo) { return rows_of(mo.states[0]); })
       .def_property_readonly("right", [](const Motion& mo) { return rows_of(mo.states[1]); })

@@ -7,6 +7,7 @@
 
 #include "bindings.hpp"
 #include "numpy_arrays.hpp"
+#include "robot_setup.hpp"
 #include "status_error.hpp"
 
 namespace birp::python {
@@ -17,18 +18,7 @@ using JointAngles = Vec<double, curi::kArmJoints>;
 
 namespace {
 
-template <typename T>
-T one_of(const std::string& what, const std::string& name,
-         std::initializer_list<std::pair<const char*, T>> choices) {
-  std::string names;
-  for (const auto& [choice, value] : choices) {
-    if (name == choice) return value;
-    names.append(names.empty() ? "" : ", ").append(choice);
-  }
-  throw py::value_error(what + ": '" + name + "' is not one of " + names);
-}
-
-// The arm as `birp fk`/`birp ik`'s --arm, --mount, --torso, --tool select it.
+// The arm as `birp fk`/`birp ik`'s --arm, --mount, --torso, --tool, --frame select it.
 struct ArmSetup {
   curi::Side side;
   ArmChain chain;
@@ -36,25 +26,14 @@ struct ArmSetup {
 };
 
 ArmSetup arm_setup(const std::string& arm, const std::string& mount,
-                   const std::array<double, 3>& torso_angles, const std::string& tool,
+                   const std::array<double, 3>& torso, const std::string& tool,
                    const std::string& frame) {
-  ArmSetup setup{
-      one_of<curi::Side>("arm", arm, {{"left", curi::Side::Left}, {"right", curi::Side::Right}}),
-      {},
-      one_of<bool>("frame", frame, {{"base", false}, {"link0", true}})};
-  const curi::TorsoAngles torso{torso_angles[0], torso_angles[1], torso_angles[2]};
-  if (const std::string problem = offline::torso_range_problem(torso); !problem.empty()) {
-    throw py::value_error("torso: " + problem);
+  if (frame != "base" && frame != "link0") {
+    throw py::value_error("frame: '" + frame + "' is not one of base, link0");
   }
-  check(curi::make_arm_chain<double>(
-            setup.side, torso,
-            one_of<curi::ArmMount>("mount", mount,
-                                   {{"v2", curi::ArmMount::V2}, {"v1", curi::ArmMount::V1}}),
-            one_of<curi::Tool>("tool", tool,
-                               {{"flange", curi::Tool::Flange},
-                                {"hand", curi::Tool::Hand},
-                                {"tcp", curi::Tool::HandTcp}}),
-            setup.chain),
+  ArmSetup setup{side_named("arm", arm), {}, frame == "link0"};
+  const runtime::CuriArmSetup robot = robot_setup(mount, torso, tool);
+  check(curi::make_arm_chain<double>(setup.side, robot.torso, robot.mount, robot.tool, setup.chain),
         "CURI's arm description");
   return setup;
 }
@@ -90,8 +69,9 @@ py::dict ik(const py::object& position, const py::object& quaternion, const std:
             const py::object& seed, int iterations, bool best_effort, const std::string& mount,
             const std::array<double, 3>& torso, const std::string& tool, const std::string& frame) {
   const ArmSetup setup = arm_setup(arm, mount, torso, tool, frame);
-  if (iterations < 1 || iterations > 100000) {
-    throw py::value_error("iterations must be in [1, 100000]");
+  if (iterations < 1 || iterations > offline::kMaxIkIterations) {
+    throw py::value_error("iterations must be in [1, " + std::to_string(offline::kMaxIkIterations) +
+                          "]");
   }
   RigidTransform<double> target_pose;
   target_pose.translation = vector_from(position, "position", 3);
@@ -116,9 +96,9 @@ py::dict ik(const py::object& position, const py::object& quaternion, const std:
   const Status s = solve_ik(setup.chain, target, options.posture, options, result);
   if (s == Status::Unreachable && !best_effort) {
     throw StatusError(s, "the pose is out of reach: the closest posture found is " +
-                             offline::format_number(result.position_error) + " m, " +
-                             offline::format_number(result.orientation_error) +
-                             " rad away (best_effort=True returns it)");
+                             offline::describe_ik_error(result.position_error,
+                                                        result.orientation_error, constrain) +
+                             " away (best_effort=True returns it)");
   }
   if (s != Status::Unreachable) check(s, "inverse kinematics");
   return py::dict(py::arg("q") = array_of(result.q), py::arg("converged") = is_ok(s),

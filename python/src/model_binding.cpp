@@ -57,11 +57,9 @@ ModelHandle fit_as(const offline::DemonstrationSet& set, const offline::FrameLay
                    const offline::FitOptions& options) {
   offline::FittedModel<D> fitted;
   if (const Status s = offline::fit_validated_model<D>(set, layout, options, fitted); !is_ok(s)) {
-    if (!is_ok(fitted.validation.status)) {
-      throw offline::InvalidBlob(fitted.validation,
-                                 "the fitted model: " + offline::describe(fitted.validation));
-    }
-    check(s, "fitting failed");
+    const std::string message = offline::describe_fit_failure(s, fitted.validation);
+    if (!is_ok(fitted.validation.status)) throw StatusError(fitted.validation, message);
+    throw StatusError(s, message);
   }
   ModelHandle handle;
   handle.file = {std::move(fitted.blob), D};

@@ -1,5 +1,6 @@
 #include "numpy_arrays.hpp"
 
+#include <cmath>
 #include <pybind11/stl.h>
 
 namespace birp::python {
@@ -70,6 +71,11 @@ Eigen::VectorXd vector_from(const py::handle& object, const std::string& name, E
                           std::to_string(v.size()) + ",)");
   }
   return v;
+}
+
+double finite_number(double value, const std::string& name) {
+  if (!std::isfinite(value)) throw py::value_error(name + " must be a finite number");
+  return value;
 }
 
 py::array_t<double> rows_of(const Eigen::MatrixXd& columns) {

@@ -22,6 +22,10 @@ namespace birp::python {
 [[nodiscard]] Eigen::VectorXd any_vector_from(const pybind11::handle& object,
                                               const std::string& name);
 
+// `value` unless it is NaN or infinite (ValueError naming it): a float argument the library would
+// otherwise compare its way past.
+[[nodiscard]] double finite_number(double value, const std::string& name);
+
 // The width x n matrix as an (n, width) float64 array, and a vector as a 1-D one.
 [[nodiscard]] pybind11::array_t<double> rows_of(const Eigen::MatrixXd& columns);
 [[nodiscard]] pybind11::array_t<double> array_of(const Eigen::VectorXd& v);

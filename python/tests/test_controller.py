@@ -14,8 +14,8 @@ def pouring():
     return model, task, birp.generate(model, task, mode="leader-follower")
 
 
-def run(controller, motion, task, cycles, period=0.001, leader=lambda t, i: None):
-    q = birp.ik(task["start"]["right"], arm="right")["q"]
+def run(controller, motion, task, cycles, period=0.001, leader=lambda t, i: None, mount="v2"):
+    q = birp.ik(task["start"]["right"], arm="right", mount=mount)["q"]
     controller.start(right=q)
     outputs = []
     for i in range(cycles):
@@ -30,11 +30,14 @@ def run(controller, motion, task, cycles, period=0.001, leader=lambda t, i: None
     return outputs, q
 
 
-def test_the_follower_tracks_the_offline_motion_from_python(pouring):
+@pytest.mark.parametrize("mount", ["v2", "v1"])
+def test_the_follower_tracks_the_offline_motion_from_python(pouring, mount):
     model, task, motion = pouring
-    controller = birp.Controller(model, task)
+    # numpy arrays in the task dict are taken as the task file's lists.
+    task = {**task, "end": {arm: np.array(p) for arm, p in task["end"].items()}}
+    controller = birp.Controller(model, task, mount=mount)
     cycles = int(motion.time[-1] / 0.001) + 300
-    outputs, q = run(controller, motion, task, cycles)
+    outputs, q = run(controller, motion, task, cycles, mount=mount)
     assert controller.started
     statuses = {o["status"] for o in outputs}
     assert statuses <= {"tracking", "finished"}, statuses
@@ -42,7 +45,7 @@ def test_the_follower_tracks_the_offline_motion_from_python(pouring):
     assert phases[0] < 0.01 and phases[-1] == pytest.approx(1.0)
     assert np.all(np.diff(phases) >= 0)
     assert not outputs[0]["left"]["active"] and outputs[0]["right"]["active"]
-    tool = birp.fk(q, arm="right")["position"]
+    tool = birp.fk(q, arm="right", mount=mount)["position"]
     # Where the offline motion puts the bottle (the same model, the same leader).
     assert np.linalg.norm(tool - motion.right[-1, :3]) < 0.02
     assert all(o["compute_ns"] > 0 for o in outputs)
@@ -75,6 +78,10 @@ def test_models_and_settings_the_controller_cannot_take_are_refused(pouring):
     assert error.value.status == birp.Status.CapacityExceeded
     with pytest.raises(ValueError, match="mode"):
         birp.Controller(model, task, mode="tracking")
+    with pytest.raises(ValueError, match="mount: 'v3' is not one of v2, v1"):
+        birp.Controller(model, task, mount="v3")
+    with pytest.raises(ValueError, match="follower: 'middle'"):
+        birp.Controller(model, task, follower="middle")
     with pytest.raises(birp.Error):
         birp.Controller(model, task, control_period=0.0)
     controller = birp.Controller(model, task)

@@ -81,18 +81,22 @@ def test_the_real_motive_take_imports_as_the_cli_imports_it(cli, tmp_path):
     take.save(tmp_path / "py.csv")
     assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
     assert len(take[0]["time"]) == 906 and take.object_names == ["box"]
+    listed = cli("import", "motive", MOTIVE_TAKE, "--left", "Left", "--right", "Right",
+                 "--segments", "auto", "--rest-speed", "0.1", "--list-segments").stdout
     split = birp.import_motive(MOTIVE_TAKE, "Left", "Right", segments="auto", rest_speed=0.1)
-    assert len(split) >= 2
+    assert len(split) == listed.count("segment ") >= 2
+    with pytest.raises(ValueError, match="max_gap must be a finite number"):
+        birp.import_motive(MOTIVE_TAKE, "Left", "Right", max_gap=float("nan"))
 
 
 def test_a_broken_take_is_refused(tmp_path):
-    with pytest.raises(Exception, match="no rigid body 'Cup'"):
+    with pytest.raises(ValueError, match="no rigid body 'Cup'"):
         birp.import_motive(MOTIVE_TAKE, "Left", "Right", objects=["Cup"])
     short = tmp_path / "short.csv"
     short.write_bytes(b"".join(MOTIVE_TAKE.read_bytes().splitlines(keepends=True)[:300]))
-    with pytest.raises(Exception, match="truncated"):
+    with pytest.raises(ValueError, match="truncated"):
         birp.import_motive(short, "Left", "Right")
-    with pytest.raises(Exception):
+    with pytest.raises(RuntimeError, match="missing.csv"):
         birp.load_demonstrations(tmp_path / "missing.csv")
 
 
@@ -102,6 +106,8 @@ def test_synthetic_sets_are_the_clis(cli, tmp_path):
     assert (tmp_path / "py.npy").read_bytes() == (tmp_path / "cli.npy").read_bytes()
     with pytest.raises(ValueError, match="unknown kind"):
         birp.synthesize("juggling")
+    with pytest.raises(ValueError, match="demos and seed are for pouring and box"):
+        birp.synthesize("bezier2d", seed=4)
 
 
 def test_structured_arrays_are_the_npy_files_records(tmp_path):

@@ -34,6 +34,17 @@ def test_motions_are_the_clis(cli, fitted, method, mode):
     assert motion.left.shape == (50, 4) and motion.right.shape == (50, 4)
 
 
+def test_a_leader_trajectory_without_times_is_sampled_every_model_step(fitted):
+    model = birp.load(fitted / "repr.birp")
+    task = str(fitted / "repr.task.json")
+    leader = np.stack([np.linspace(0, 5, 50), np.linspace(1, 5, 50)], axis=1)
+    implicit = birp.generate(model, task, mode="leader-follower", leader_trajectory=leader)
+    timed = birp.generate(model, task, mode="leader-follower", leader_trajectory=leader,
+                          leader_time=np.arange(50) * implicit.time_step)
+    np.testing.assert_array_equal(implicit.right, timed.right)
+    np.testing.assert_allclose(implicit.left[:, :2], leader, atol=1e-12)  # the leader is given
+
+
 def test_a_given_leader_trajectory_is_followed_as_by_the_cli(cli, fitted):
     leader = np.stack([np.linspace(0, 5, 40), np.linspace(1, 5, 40)], axis=1)
     demo = birp.Demonstrations([{"time": np.linspace(0, 1.9, 40), "left": leader,
@@ -59,6 +70,15 @@ def test_bad_requests_are_refused():
         birp.generate(model, mode="telekinesis")
     with pytest.raises(ValueError, match=r"leader_trajectory: expected shape \(n, 2\)"):
         birp.generate(model, leader_trajectory=np.zeros((10, 3)), mode="leader-follower")
+    path = np.zeros((10, 2))
+    with pytest.raises(ValueError, match="sample 3: time is not finite and strictly increasing"):
+        birp.generate(model, leader_trajectory=path, leader_time=[0, 1, 2, 2, 4, 5, 6, 7, 8, 9],
+                      mode="leader-follower")
+    path[4, 1] = np.nan
+    with pytest.raises(ValueError, match="sample 4: non-finite position"):
+        birp.generate(model, leader_trajectory=path, mode="leader-follower")
+    with pytest.raises(ValueError, match="tolerance must be a finite number"):
+        birp.generate(model, tolerance=float("nan"))
     far = model.task
     far["end"]["left"] = [1e9, 0]
     with pytest.raises(birp.Error, match="generation") as error:
@@ -68,16 +88,31 @@ def test_bad_requests_are_refused():
         birp.generate(birp.Model.from_bytes(model.blob))
 
 
+METRICS = ("final_gap", "meet_error_left", "meet_error_right", "relative_rms")
+
+
 def test_the_metrics_are_the_papers(cli, tmp_path):
     cli("paper", "--out", "paper")
     reported = json.loads((tmp_path / "paper" / "paper.json").read_text())["experiments"]
     for row in reported:
         mine = birp.paper_experiment(row["name"], row["method"])
-        for key in ("final_gap", "meet_error_left", "meet_error_right", "relative_rms"):
+        for key in METRICS:
             assert mine[key] == pytest.approx(row[key], rel=1e-12, abs=1e-12), (row["name"], key)
         assert mine["iterations"] == row["iterations"]
+    # The same numbers along the Python path: fit, generate for the new meeting point, measure.
+    for dimension, meet in ((2, [5, 5]), (3, [5, 8, 5])):
+        demos = birp.synthesize(f"bezier{dimension}d")
+        for row in (r for r in reported if r["name"] == f"bezier{dimension}d"):
+            model = birp.fit(demos, coordination=row["method"], samples=50)
+            task = model.task
+            task["end"] = {"left": meet, "right": meet}
+            metrics = birp.motion_metrics(birp.generate(model, task), meet, demos)
+            for key in METRICS:
+                assert metrics[key] == pytest.approx(row[key], rel=1e-12, abs=1e-12), (row, key)
     with pytest.raises(ValueError, match="unknown experiment"):
         birp.paper_experiment("bezier4d", "all")
+    with pytest.raises(ValueError, match="leader_follower_2d is run with none, repr, not ctrl"):
+        birp.paper_experiment("leader_follower_2d", "ctrl")
 
 
 def test_motion_metrics_measure_a_motion_against_its_demonstrations():
@@ -87,9 +122,16 @@ def test_motion_metrics_measure_a_motion_against_its_demonstrations():
     task["end"] = {"left": [5, 5], "right": [5, 5]}
     motion = birp.generate(model, task)
     m = birp.motion_metrics(motion, [5, 5], demos)
-    left, right = motion.left[-1, :2], motion.right[-1, :2]
-    assert m["final_gap"] == pytest.approx(np.linalg.norm(left - right), abs=1e-15)
-    assert m["meet_error_left"] == pytest.approx(np.linalg.norm(left - [5, 5]), abs=1e-15)
-    assert 0 < m["relative_rms"] < 1
+    left, right = motion.left[:, :2], motion.right[:, :2]
+    assert m["final_gap"] == pytest.approx(np.linalg.norm(left[-1] - right[-1]), abs=1e-14)
+    assert m["meet_error_left"] == pytest.approx(np.linalg.norm(left[-1] - [5, 5]), abs=1e-14)
+    assert m["meet_error_right"] == pytest.approx(np.linalg.norm(right[-1] - [5, 5]), abs=1e-14)
+    # The demonstrations are on the motion's grid already (50 samples each): their mean
+    # displacement needs no resampling.
+    demonstrated = np.mean([demos[i]["left"] - demos[i]["right"] for i in range(len(demos))],
+                           axis=0)
+    error = (left - right) - demonstrated
+    expected = np.sqrt(np.mean(np.sum(error**2, axis=1)))
+    assert m["relative_rms"] == pytest.approx(expected, rel=1e-12)
     with pytest.raises(ValueError, match=r"meet: expected shape \(2,\)"):
         birp.motion_metrics(motion, [5, 5, 5], demos)

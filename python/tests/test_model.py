@@ -74,6 +74,8 @@ def test_corrupt_blobs_raise_birp_error_with_the_status_and_where(tmp_path):
     ("sigma_repr", 0.0, r"sigma_repr must be in \(0, 1e6\]"),
     ("max_precision", 1e-3, "max_precision must be"),
     ("label", "x" * 40, "label must be shorter than 40"),
+    ("label", "caf\u00e9", "label must be printable ASCII"),
+    ("regularizer", float("nan"), "regularizer must be >= 0"),
 ])
 def test_bad_settings_raise_value_error_naming_the_keyword(setting, value, message):
     with pytest.raises(ValueError, match=message):

@@ -11,6 +11,13 @@ namespace birp::offline {
 // before it is a mistake, not round-off.
 inline constexpr double kQuaternionNormTolerance = 1e-3;
 
+// The IK iteration budgets `birp ik` and the Python module accept.
+inline constexpr int kMaxIkIterations = 100000;
+
+// "1.46 m", or "1.46 m, 0.02 rad" when the orientation counts: what is left of an IK error.
+[[nodiscard]] std::string describe_ik_error(double position_error, double orientation_error,
+                                            bool with_orientation);
+
 // The quaternion (x, y, z, w) of a rotation, with w >= 0 (one of its two signs, always the same).
 [[nodiscard]] Eigen::Quaterniond canonical_quaternion(const Mat<double, 3, 3>& rotation);
 

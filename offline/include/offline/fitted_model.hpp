@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <offline/model_blob_writer.hpp>
 #include <offline/model_fitting.hpp>
+#include <string>
 #include <vector>
 
 #include <birp/model_blob_reader.hpp>
@@ -31,6 +32,9 @@ template <int D>
   out.validation = read_model_blob<double, D, kMaxComponents, kMaxFrames>(out.blob, out.model);
   return out.validation.status;
 }
+
+// "fitting failed: <status>", or the validator's finding when it refused the fitted blob.
+[[nodiscard]] std::string describe_fit_failure(Status status, const BlobReport& validation);
 
 extern template Status fit_validated_model<2>(const DemonstrationSet&, const FrameLayout&,
                                               const FitOptions&, FittedModel<2>&);

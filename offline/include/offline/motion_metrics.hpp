@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <offline/demonstration.hpp>
 #include <offline/motion_generation.hpp>
 
 #include <Eigen/Core>
@@ -22,6 +23,12 @@ struct MotionMetrics {
                                            const Eigen::MatrixXd& right,
                                            const Eigen::VectorXd& meet,
                                            const Eigen::MatrixXd& demonstrated_relative);
+
+// measure_motion against the demonstrations' mean left - right displacement resampled on the
+// motion's own grid (both arms' positions D x T): what `birp paper` reports.
+[[nodiscard]] MotionMetrics measure_against_demonstrations(
+    const std::array<Eigen::MatrixXd, 2>& positions, const Eigen::VectorXd& meet,
+    const DemonstrationSet& demos);
 
 // One arm's positions, D x T.
 template <int D>

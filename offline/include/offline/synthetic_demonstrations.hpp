@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <offline/demonstration.hpp>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -27,5 +28,13 @@ inline constexpr double kBezierDuration = 2.0;  // s: the curves carry no time; 
 // wide, varying position and yaw), carry it to a varying destination (its pose at the end,
 // `box@end`), release it and withdraw. 4 s +- 10 %, 100 Hz.
 [[nodiscard]] DemonstrationSet box_carrying_demonstrations(int count, std::uint64_t seed);
+
+// `birp synth KIND`: bezier2d, bezier3d (the paper's fixed sets, which take no count or seed),
+// pouring or box. Throws std::invalid_argument naming the kinds for another one.
+inline constexpr int kDefaultSyntheticDemos = 6;
+inline constexpr std::uint64_t kDefaultSyntheticSeed = 1;
+[[nodiscard]] bool is_fixed_synthetic_set(const std::string& kind);
+[[nodiscard]] DemonstrationSet synthetic_demonstrations(const std::string& kind, int count,
+                                                        std::uint64_t seed);
 
 }  // namespace birp::offline

@@ -17,6 +17,11 @@ struct Trajectory {
   Eigen::MatrixXd position;  // D x n
 };
 
+// Throws std::invalid_argument, naming `source` and the sample (the line, counting from
+// `first_line`, when first_line > 0), unless there are at least 2 samples, as many positions as
+// times, finite strictly increasing times and finite positions.
+void check_trajectory(const Trajectory& trajectory, const std::string& source, int first_line = 0);
+
 // The leader's motion for `birp generate --leader-trajectory`: a leader CSV (header
 // `time,x,y,z,qx,qy,qz,qw`, what birp-leader streams) or a canonical demonstration file (the
 // `arm` of its first demonstration). Throws std::invalid_argument naming the file and line.

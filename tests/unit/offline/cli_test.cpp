@@ -414,6 +414,14 @@ TEST(Cli, InspectJsonSaysWhatTheTextSays) {
   EXPECT_EQ(j["relative"]["component"].size(), 3U);
   EXPECT_EQ(j["right"]["component"][0]["in_frames"][0]["position"].size(), 3U);
   EXPECT_TRUE(j["fits_runtime_capacity"]);
+  const CliRun components = birp(dir, "inspect b.birp --components");
+  for (std::size_t k = 0; k < 3; ++k) {
+    char line[96];
+    std::snprintf(line, sizeof line, "component %zu: prior %.4f, phase mean %.4f", k,
+                  j["left"]["component"][k]["prior"].get<double>(),
+                  j["left"]["component"][k]["phase_mean"].get<double>());
+    EXPECT_NE(components.out.find(line), std::string::npos) << line << "\n" << components.out;
+  }
   EXPECT_FALSE(
       nlohmann::json::parse(birp(dir, "inspect b.birp --json").out)["left"].contains("component"));
 }
