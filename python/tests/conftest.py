@@ -16,7 +16,11 @@ if not CLI or not pathlib.Path(CLI).is_file():
 if not SHARED or not pathlib.Path(SHARED, "data").is_dir():
     raise pytest.UsageError(f"BIRP_SHARED_DIR must name ../shared (got {SHARED!r})")
 
-MOTIVE_TAKE = pathlib.Path(SHARED, "data", "optitrack", "Take 2023-03-29 06.23.40 PM.csv")
+
+@pytest.fixture
+def motive_take():
+    """The real Motive recording in ../shared/data/optitrack (third-party: read in place)."""
+    return pathlib.Path(SHARED, "data", "optitrack", "Take 2023-03-29 06.23.40 PM.csv")
 
 
 @pytest.fixture

@@ -2,7 +2,6 @@ import numpy as np
 import pytest
 
 import birp
-from conftest import MOTIVE_TAKE
 
 
 def two_hands(n=20, dimension=3):
@@ -74,26 +73,26 @@ def test_orientations_and_objects_are_kept():
         birp.Demonstrations([{**full, "left_orientation": q * 2}], object_names=["cup"])
 
 
-def test_the_real_motive_take_imports_as_the_cli_imports_it(cli, tmp_path):
-    cli("import", "motive", MOTIVE_TAKE, "--left", "Left", "--right", "Right", "--object", "Box",
+def test_the_real_motive_take_imports_as_the_cli_imports_it(cli, tmp_path, motive_take):
+    cli("import", "motive", motive_take, "--left", "Left", "--right", "Right", "--object", "Box",
         "-o", "cli.csv")
-    take = birp.import_motive(MOTIVE_TAKE, "Left", "Right", objects=["Box"])
+    take = birp.import_motive(motive_take, "Left", "Right", objects=["Box"])
     take.save(tmp_path / "py.csv")
     assert (tmp_path / "py.csv").read_bytes() == (tmp_path / "cli.csv").read_bytes()
     assert len(take[0]["time"]) == 906 and take.object_names == ["box"]
-    listed = cli("import", "motive", MOTIVE_TAKE, "--left", "Left", "--right", "Right",
+    listed = cli("import", "motive", motive_take, "--left", "Left", "--right", "Right",
                  "--segments", "auto", "--rest-speed", "0.1", "--list-segments").stdout
-    split = birp.import_motive(MOTIVE_TAKE, "Left", "Right", segments="auto", rest_speed=0.1)
+    split = birp.import_motive(motive_take, "Left", "Right", segments="auto", rest_speed=0.1)
     assert len(split) == listed.count("segment ") >= 2
     with pytest.raises(ValueError, match="max_gap must be a finite number"):
-        birp.import_motive(MOTIVE_TAKE, "Left", "Right", max_gap=float("nan"))
+        birp.import_motive(motive_take, "Left", "Right", max_gap=float("nan"))
 
 
-def test_a_broken_take_is_refused(tmp_path):
+def test_a_broken_take_is_refused(tmp_path, motive_take):
     with pytest.raises(ValueError, match="no rigid body 'Cup'"):
-        birp.import_motive(MOTIVE_TAKE, "Left", "Right", objects=["Cup"])
+        birp.import_motive(motive_take, "Left", "Right", objects=["Cup"])
     short = tmp_path / "short.csv"
-    short.write_bytes(b"".join(MOTIVE_TAKE.read_bytes().splitlines(keepends=True)[:300]))
+    short.write_bytes(b"".join(motive_take.read_bytes().splitlines(keepends=True)[:300]))
     with pytest.raises(ValueError, match="truncated"):
         birp.import_motive(short, "Left", "Right")
     with pytest.raises(RuntimeError, match="missing.csv"):
