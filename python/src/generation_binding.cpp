@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "model_handle.hpp"
 #include "numpy_arrays.hpp"
+#include "robot_setup.hpp"
 #include "status_error.hpp"
 #include "task_argument.hpp"
 
@@ -34,12 +35,6 @@ struct Motion {
     return states[arm].topRows(dimension);
   }
 };
-
-Arm arm_named(const std::string& name) {
-  if (name == "left") return Arm::Left;
-  if (name == "right") return Arm::Right;
-  throw py::value_error("'" + name + "' is not an arm (left or right)");
-}
 
 // A task (task_from), or None for the mean task of a model fitted here.
 offline::Task task_of(const ModelHandle& model, const py::object& task) {
@@ -79,7 +74,7 @@ Motion generate(const ModelHandle& model, const py::object& task,
   offline::GenerationOptions options;
   options.mode = mode ? offline::parse_generation_mode(*mode)
                       : model.visit([](const auto& m) { return offline::default_mode(m); });
-  options.leader = arm_named(leader);
+  options.leader = side_named("leader", leader) == curi::Side::Left ? Arm::Left : Arm::Right;
   options.tolerance = finite_number(tolerance, "tolerance");
   options.max_iterations = max_iterations;
   offline::Trajectory trajectory;

@@ -68,6 +68,8 @@ def test_bad_requests_are_refused():
         birp.generate(model, leader_trajectory=np.zeros((10, 2)), mode="synergistic")
     with pytest.raises(ValueError, match="mode"):
         birp.generate(model, mode="telekinesis")
+    with pytest.raises(ValueError, match="leader: 'middle' is not one of left, right"):
+        birp.generate(model, leader="middle")
     with pytest.raises(ValueError, match=r"leader_trajectory: expected shape \(n, 2\)"):
         birp.generate(model, leader_trajectory=np.zeros((10, 3)), mode="leader-follower")
     path = np.zeros((10, 2))
