@@ -25,13 +25,19 @@ if(NOT BIRP_HOSTED)
   add_test(NAME mcu.footprint.no_heap_no_exceptions
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=${images}/birp_mcu_footprint.elf
             -P ${PROJECT_SOURCE_DIR}/tests/mcu/check_symbols.cmake)
+  # The compact configuration, linked for 64 kB of flash and 128 kB of RAM (mcu.images_build
+  # fails if it does not fit).
+  add_test(NAME mcu.compact COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} ${images}/birp_mcu_compact.elf)
+  add_test(NAME mcu.compact.no_heap_no_exceptions
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DIMAGE=${images}/birp_mcu_compact.elf
+            -P ${PROJECT_SOURCE_DIR}/tests/mcu/check_symbols.cmake)
+  set(image_tests mcu.checks mcu.footprint mcu.footprint.no_heap_no_exceptions mcu.compact
+                  mcu.compact.no_heap_no_exceptions)
   set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP birp_installed LABELS install)
   set_tests_properties(mcu.images_build PROPERTIES FIXTURES_REQUIRED birp_installed
                        FIXTURES_SETUP birp_mcu_images)
-  set_tests_properties(mcu.checks mcu.footprint mcu.footprint.no_heap_no_exceptions PROPERTIES
-                       FIXTURES_REQUIRED birp_mcu_images)
-  set_tests_properties(mcu.images_build mcu.checks mcu.footprint
-                       mcu.footprint.no_heap_no_exceptions PROPERTIES LABELS "mcu;install" TIMEOUT 300)
+  set_tests_properties(${image_tests} PROPERTIES FIXTURES_REQUIRED birp_mcu_images)
+  set_tests_properties(mcu.images_build ${image_tests} PROPERTIES LABELS "mcu;install" TIMEOUT 300)
   return()
 endif()
 

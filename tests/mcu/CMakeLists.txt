@@ -1,6 +1,6 @@
 # Images for QEMU's MPS2 boards (mps2.ld): libbirp's core checks, the runtime's Controller in the
-# CURI default configuration (the footprint), and a baseline holding everything of the footprint
-# but libbirp and the runtime. A firmware project as a user writes one: built out of tree against
+# CURI default configuration (the footprint) and in the compact one, and a baseline holding
+# everything of those but libbirp and the runtime. A firmware project as a user writes one: built out of tree against
 # an installed bare-metal birp (find_package), by the install tests of the cortex-m presets
 # (tests/install/CMakeLists.txt), which also run the images.
 cmake_minimum_required(VERSION 3.25)
@@ -39,12 +39,27 @@ target_include_directories(birp_mcu_checks PRIVATE ${birp_source_dir}/tests/supp
 
 birp_mcu_image(birp_mcu_baseline baseline_main.cpp)
 target_include_directories(birp_mcu_baseline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-birp_mcu_image(birp_mcu_footprint footprint_main.cpp)
-target_link_libraries(birp_mcu_footprint PRIVATE birp::runtime)
-target_include_directories(birp_mcu_footprint PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_dependencies(birp_mcu_footprint birp_mcu_baseline)
+# A Controller image and its sizes against the baseline's, printed by the build.
 string(REGEX REPLACE "nm$" "size" size_tool "${CMAKE_NM}")
-add_custom_command(TARGET birp_mcu_footprint POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -DSIZE=${size_tool} -DIMAGE=$<TARGET_FILE:birp_mcu_footprint>
-          -DBASELINE=$<TARGET_FILE:birp_mcu_baseline> -P ${CMAKE_CURRENT_SOURCE_DIR}/print_sizes.cmake
-  VERBATIM)
+function(birp_mcu_controller_image name source configuration)
+  birp_mcu_image(${name} ${source})
+  target_link_libraries(${name} PRIVATE birp::runtime)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_dependencies(${name} birp_mcu_baseline)
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DSIZE=${size_tool} -DIMAGE=$<TARGET_FILE:${name}>
+            -DBASELINE=$<TARGET_FILE:birp_mcu_baseline> "-DCONFIGURATION=${configuration}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/print_sizes.cmake
+    VERBATIM)
+endfunction()
+
+birp_mcu_controller_image(birp_mcu_footprint footprint_main.cpp "CURI default configuration")
+
+# The compact configuration as its firmware would build it for a part with 64 kB of flash and
+# 128 kB of RAM: the link enforces both (mps2.ld). -O2 rather than the build's -O3, which does
+# not fit (74 kB of text on the M7); -Os is smaller still but runs twice the instructions per
+# cycle, Eigen's fixed-size kernels no longer inlined.
+birp_mcu_controller_image(birp_mcu_compact compact_main.cpp "compact configuration")
+target_compile_options(birp_mcu_compact PRIVATE -O2)
+target_link_options(birp_mcu_compact PRIVATE -Wl,--defsym=birp_code_length=64K
+                    -Wl,--defsym=birp_ram_length=128K)

@@ -3,10 +3,14 @@
    vector from address 0), data, heap and stack in ZBT SSRAM2/3. A real part has its own script;
    what the images need from it is the same: .vectors first, .data copied from its load address,
    .bss zeroed, the init array, and the symbols that startup.cpp reads. */
+/* The boards have 4 MB of each; an image that must fit a smaller part links with its budget
+   (-Wl,--defsym=birp_code_length=64K,--defsym=birp_ram_length=128K), and the link fails if
+   text, rodata and data's load image overflow CODE, or data and bss overflow RAM; the stack then
+   starts at the top of the smaller RAM. */
 MEMORY
 {
-  CODE (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
-  RAM  (rwx) : ORIGIN = 0x20000000, LENGTH = 4M
+  CODE (rx)  : ORIGIN = 0x00000000, LENGTH = DEFINED(birp_code_length) ? birp_code_length : 4M
+  RAM  (rwx) : ORIGIN = 0x20000000, LENGTH = DEFINED(birp_ram_length) ? birp_ram_length : 4M
 }
 
 ENTRY(birp_reset)

@@ -1,5 +1,5 @@
-# Build step: prints text/data/bss of the footprint image, of the baseline image, and their
-# difference: what libbirp and the runtime's Controller cost in the CURI default configuration.
+# Build step: prints text/data/bss of a Controller image, of the baseline image, and their
+# difference: what libbirp and the runtime's Controller cost in that image's CONFIGURATION.
 cmake_minimum_required(VERSION 3.25)
 function(berkeley_sizes image out)
   execute_process(COMMAND ${SIZE} ${image} OUTPUT_VARIABLE table RESULT_VARIABLE failed)
@@ -22,6 +22,6 @@ list(JOIN image "  " image)
 list(JOIN baseline "  " baseline)
 list(JOIN difference "  " difference)
 message("text/data/bss in bytes:\n"
-        "  footprint image (the Controller, CURI default configuration) ${image}\n"
-        "  baseline image (startup, semihosting, console)               ${baseline}\n"
-        "  libbirp and the runtime in the CURI default configuration    ${difference}")
+        "  image (the Controller, ${CONFIGURATION}) ${image}\n"
+        "  baseline image (startup, semihosting, console) ${baseline}\n"
+        "  libbirp and the runtime in the ${CONFIGURATION} ${difference}")

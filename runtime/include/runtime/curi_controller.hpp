@@ -16,6 +16,17 @@ using CuriController =
     Controller<double, kCuriComponents, kCuriFrames, kCuriHorizon, curi::kArmJoints>;
 using CuriChains = CuriController::Chains;
 
+// A compact configuration for a microcontroller with 64 kB of flash and 128 kB of RAM (a
+// Cortex-M7 or M4F; tests/mcu's compact image, numbers in docs/cross-compiling.md): float, up to
+// 3 components and 3 frames per arm model (the golden test model's left arm has 2 components
+// over start, end and relative frames, its right arm 3 over start and an object), the default
+// horizon of 50 steps as its capacity, 7 joints.
+inline constexpr int kCompactComponents = 3;
+inline constexpr int kCompactFrames = 3;
+inline constexpr int kCompactHorizon = 50;
+using CompactCuriController =
+    Controller<float, kCompactComponents, kCompactFrames, kCompactHorizon, curi::kArmJoints>;
+
 // How this robot is built and what its hands hold: configuration, not constants (curi.md).
 struct CuriArmSetup {
   curi::TorsoAngles torso{};
