@@ -33,7 +33,9 @@ include(embed_golden_blob.cmake)
 birp_embed_golden_blob(model_v1_d3 ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 birp_mcu_image(birp_mcu_checks checks_main.cpp check.cpp product_of_experts_check.cpp
-               tracking_check.cpp inverse_kinematics_check.cpp model_blob_check.cpp)
+               tracking_check.cpp inverse_kinematics_check.cpp model_blob_check.cpp
+               controller_precision_check.cpp)
+target_link_libraries(birp_mcu_checks PRIVATE birp::runtime)
 target_include_directories(birp_mcu_checks PRIVATE ${birp_source_dir}/tests/support
                            ${CMAKE_CURRENT_BINARY_DIR}/generated)
 

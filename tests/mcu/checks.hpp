@@ -14,5 +14,7 @@ template <typename S>
 void check_inverse_kinematics(Checker& checker);
 template <typename S>
 void check_model_blob(Checker& checker);
+// The compact configuration's Controller in float against the same one in double.
+void check_controller_precision(Checker& checker);
 
 }  // namespace birp::mcu

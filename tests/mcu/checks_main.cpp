@@ -17,6 +17,7 @@ int main() {
       Check{"inverse_kinematics<double>", birp::mcu::check_inverse_kinematics<double>},
       Check{"model_blob<float>", birp::mcu::check_model_blob<float>},
       Check{"model_blob<double>", birp::mcu::check_model_blob<double>},
+      Check{"controller float against double", birp::mcu::check_controller_precision},
   };
   return birp::mcu::run_checks(kChecks);
 }
