@@ -4,8 +4,10 @@
 // authors' code builds it). D = 7 instantiates libbirp and offline/ at the Panda's joint count.
 #include <cmath>
 #include <numbers>
+#include <offline/fitted_model.hpp>
 #include <offline/model_fitting.hpp>
 #include <offline/motion_generation.hpp>
+#include <offline/synthetic_demonstrations.hpp>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -74,6 +76,23 @@ void Fit(benchmark::State& state) {
   }
 }
 
+// What `birp fit bezier2d.npy --coordination M --samples 50` does in-process, on exactly the
+// paper's 2-D demonstrations (3 per arm, 50 samples, K = 5): EM for the arms (and the
+// relative-motion model with ctrl and all), encoding, and the robot's validation of the blob.
+// The authors' Python EM takes about 0.14 s on the same data.
+void FitPaper2D(benchmark::State& state, Coordination method) {
+  const DemonstrationSet demos = bezier_demonstrations(2);
+  const FrameLayout layout = make_frame_layout(
+      "start,end", "start,end", "relative_start,relative_end", method, kDefaultSigmaRepr, demos);
+  FitOptions options;
+  options.samples = kBezierSamples;
+  for (auto _ : state) {
+    FittedModel<2> fitted;
+    if (!is_ok(fit_validated_model<2>(demos, layout, options, fitted))) state.SkipWithError("fit");
+    benchmark::DoNotOptimize(fitted.blob.data());
+  }
+}
+
 // What `birp generate` does for coordinated control: bind the three models to the task, the
 // per-step products of experts, one stacked Riccati recursion.
 template <int D>
@@ -130,6 +149,10 @@ void GenerateDense(benchmark::State& state) {
   state.counters["dense_n"] = static_cast<double>((state.range(0) - 1) * 2 * D);
 }
 
+BENCHMARK_CAPTURE(FitPaper2D, none, Coordination::None)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(FitPaper2D, repr, Coordination::Representation)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(FitPaper2D, ctrl, Coordination::Control)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(FitPaper2D, all, Coordination::All)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(Fit, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(Fit, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(GenerateRiccati, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);

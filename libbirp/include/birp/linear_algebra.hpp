@@ -25,8 +25,10 @@ inline constexpr std::size_t kSlots = static_cast<std::size_t>(N);
 // Replaces m by its symmetric part; Riccati and covariance updates drift asymmetric by round-off.
 template <typename S, int N>
 void symmetrize(Mat<S, N, N>& m) {
-  const Mat<S, N, N> transposed = m.transpose();
-  m = S(0.5) * (m + transposed);
+  for (int j = 0; j < N; ++j) {
+    for (int i = j + 1; i < N; ++i)
+      m(i, j) = m(j, i) = S(0.5) * (m(i, j) + m(j, i));
+  }
 }
 
 template <typename S, int N>
@@ -53,11 +55,12 @@ class Cholesky {
         return Status::NotPositiveDefinite;
       }
       lower_(j, j) = std::sqrt(pivot);
+      inverse_diagonal_[j] = S(1) / lower_(j, j);  // one division per pivot, not per entry
       for (int i = j + 1; i < N; ++i) {
         S v = m(i, j);
         for (int k = 0; k < j; ++k)
           v -= lower_(i, k) * lower_(j, k);
-        lower_(i, j) = v / lower_(j, j);
+        lower_(i, j) = v * inverse_diagonal_[j];
       }
       for (int i = 0; i < j; ++i)
         lower_(i, j) = S(0);
@@ -66,41 +69,56 @@ class Cholesky {
     return Status::Ok;
   }
 
-  // L^-1 b: whitens b (its squared norm is b^T M^-1 b).
-  [[nodiscard]] Vec<S, N> solve_lower(const Vec<S, N>& b) const {
-    Vec<S, N> y = b;
+  // L^-1 X (forward substitution, all columns at once); L^-1 b whitens b (its squared norm is
+  // b^T M^-1 b).
+  template <int C>
+  [[nodiscard]] Mat<S, N, C> solve_lower(const Mat<S, N, C>& rhs) const {
+    Mat<S, N, C> y = rhs;
     for (int i = 0; i < N; ++i) {
       for (int k = 0; k < i; ++k)
-        y[i] -= lower_(i, k) * y[k];
-      y[i] /= lower_(i, i);
+        y.row(i) -= lower_(i, k) * y.row(k);
+      y.row(i) *= inverse_diagonal_[i];
     }
     return y;
   }
 
-  // M^-1 b by forward then backward substitution.
-  [[nodiscard]] Vec<S, N> solve(const Vec<S, N>& b) const {
-    Vec<S, N> x = solve_lower(b);
+  // L^-T X (backward substitution).
+  template <int C>
+  [[nodiscard]] Mat<S, N, C> solve_upper(const Mat<S, N, C>& rhs) const {
+    Mat<S, N, C> x = rhs;
     for (int i = N - 1; i >= 0; --i) {
       for (int k = i + 1; k < N; ++k)
-        x[i] -= lower_(k, i) * x[k];
-      x[i] /= lower_(i, i);
+        x.row(i) -= lower_(k, i) * x.row(k);
+      x.row(i) *= inverse_diagonal_[i];
     }
     return x;
   }
 
-  // X = M^-1 B, column by column.
+  // M^-1 X.
   template <int C>
-  [[nodiscard]] Mat<S, N, C> solve(const Mat<S, N, C>& rhs) const requires(C != 1) {
-    Mat<S, N, C> out;
-    for (int c = 0; c < C; ++c)
-      out.col(c) = solve(Vec<S, N>(rhs.col(c)));
-    return out;
+  [[nodiscard]] Mat<S, N, C> solve(const Mat<S, N, C>& rhs) const {
+    return solve_upper<C>(solve_lower<C>(rhs));
   }
 
-  // M^-1, for the few places that store a covariance or a precision (model load, task start),
-  // never inside a per-step loop.
+  // The same for a vector (or a vector expression).
+  [[nodiscard]] Vec<S, N> solve_lower(const Vec<S, N>& b) const { return solve_lower<1>(b); }
+  [[nodiscard]] Vec<S, N> solve_upper(const Vec<S, N>& b) const { return solve_upper<1>(b); }
+  [[nodiscard]] Vec<S, N> solve(const Vec<S, N>& b) const { return solve<1>(b); }
+
+  // M^-1 = L^-T L^-1, with L^-1 lower triangular (forward substitution below the diagonal
+  // only). Once per step in a tracking precision, so it is worth the triangle.
   [[nodiscard]] Mat<S, N, N> inverse() const {
-    Mat<S, N, N> out = solve<N>(Mat<S, N, N>::Identity());
+    Mat<S, N, N> l_inverse = Mat<S, N, N>::Zero();
+    for (int c = 0; c < N; ++c) {
+      l_inverse(c, c) = inverse_diagonal_[c];
+      for (int i = c + 1; i < N; ++i) {
+        S v = S(0);
+        for (int k = c; k < i; ++k)
+          v -= lower_(i, k) * l_inverse(k, c);
+        l_inverse(i, c) = v * inverse_diagonal_[i];
+      }
+    }
+    Mat<S, N, N> out = l_inverse.transpose() * l_inverse;
     symmetrize(out);
     return out;
   }
@@ -117,6 +135,7 @@ class Cholesky {
 
  private:
   Mat<S, N, N> lower_ = Mat<S, N, N>::Zero();
+  Vec<S, N> inverse_diagonal_ = Vec<S, N>::Zero();  // 1 / L_ii
   bool valid_ = false;
 };
 

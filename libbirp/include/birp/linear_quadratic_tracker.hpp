@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <cassert>
+#include <concepts>
 #include <span>
 
 #include <birp/linear_system.hpp>
@@ -21,58 +23,82 @@ namespace birp {
 
 template <typename S, int Nx, int Nu>
 struct TrackerStep {
-  Mat<S, Nu, Nx> feedback = Mat<S, Nu, Nx>::Zero();     // K_t
-  Mat<S, Nu, Nx> target_gain = Mat<S, Nu, Nx>::Zero();  // (R + B^T P_{t+1} B)^-1 B^T
-  Mat<S, Nx, Nx> closed_loop = Mat<S, Nx, Nx>::Zero();  // A - B K_t
-  Vec<S, Nu> feedforward = Vec<S, Nu>::Zero();          // k_t
+  Mat<S, Nu, Nx> feedback = Mat<S, Nu, Nx>::Zero();  // K_t
+  Cholesky<S, Nu> input_hessian;                     // R + B^T P_{t+1} B, factorised
+  Vec<S, Nu> feedforward = Vec<S, Nu>::Zero();       // k_t
 };
 
 // One step of the quadratic part's backward recursion: from the value matrix P = P_{t+1}, the
-// step's gains (K_t, the target gain, A - B K_t) and, in place, P = P_t for the step's Q_t.
-// Inputs are not validated here (factorize_tracking does that); a non-positive-definite
-// R + B^T P B or a non-finite P is still reported. Lets a caller spread a factorisation over
-// several control cycles.
+// step's gains and, in place, P = P_t for the step's Q_t. With H = R + B^T P B = L L^T and
+// G = B^T P A: K = H^-1 G and P_t = Q_t + A^T P A - W^T W, W = L^-1 G (the Schur complement;
+// the Joseph form would cost two dense Nx^3 products more and A, B here apply in O(Nx^2)).
+// Inputs are not validated here (factorize_tracking does that); a non-positive-definite H or a
+// non-finite P is still reported. Lets a caller spread a factorisation over control cycles.
 template <typename S, int Nx, int Nu>
 [[nodiscard]] Status riccati_step(const LinearSystem<S, Nx, Nu>& system, const Mat<S, Nu, Nu>& R,
                                   const Mat<S, Nx, Nx>& Q, Mat<S, Nx, Nx>& P,
                                   TrackerStep<S, Nx, Nu>& step) {
-  const auto& A = system.A;
-  const auto& B = system.B;
-  const Mat<S, Nu, Nx> bt_p = B.transpose() * P;
-  Cholesky<S, Nu> h_factor;
-  if (const Status s = h_factor.compute(R + bt_p * B); !is_ok(s)) return s;
-  step.feedback = h_factor.solve(Mat<S, Nu, Nx>(bt_p * A));
-  step.target_gain = h_factor.solve(Mat<S, Nu, Nx>(B.transpose()));
-  step.closed_loop = A - B * step.feedback;
-  // Joseph form: a sum of PSD terms, so P stays PSD under round-off.
-  P = Q + step.feedback.transpose() * R * step.feedback +
-      step.closed_loop.transpose() * P * step.closed_loop;
+  assert(matches_integrators(system));
+  const Mat<S, Nx, Nx> pa = transition_transpose_times(system, P).transpose();  // P symmetric
+  const Mat<S, Nx, Nu> pb = input_transpose_times(system, P).transpose();
+  if (const Status s = step.input_hessian.compute(R + input_transpose_times(system, pb));
+      !is_ok(s)) {
+    return s;
+  }
+  const Mat<S, Nu, Nx> w = step.input_hessian.solve_lower(input_transpose_times(system, pa));
+  step.feedback = step.input_hessian.solve_upper(w);
+  P = Q + transition_transpose_times(system, pa);
+  P.noalias() -= w.transpose() * w;
   symmetrize(P);
   return P.allFinite() ? Status::Ok : Status::NonFinite;
 }
 
-// Quadratic part. Q holds T = steps.size() + 1 precisions.
-template <typename S, int Nx, int Nu>
-[[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
-                                        const Mat<S, Nu, Nu>& R, std::span<const Mat<S, Nx, Nx>> Q,
-                                        std::span<TrackerStep<S, Nx, Nu>> steps) {
-  if (steps.empty() || Q.size() != steps.size() + 1) return Status::InvalidArgument;
+// Quadratic part over T = steps.size() + 1 precisions, Q_t written by precision_at(t, Q_t) (a
+// Status), each checked PSD: a caller can compute them as the recursion needs them instead of
+// storing T of them.
+template <typename S, int Nx, int Nu, typename PrecisionAt>
+requires std::invocable < PrecisionAt&, std::size_t, Mat<S, Nx, Nx>
+& > [[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
+                                            const Mat<S, Nu, Nu>& R, PrecisionAt&& precision_at,
+                                            std::span<TrackerStep<S, Nx, Nu>> steps) {
+  if (steps.empty()) return Status::InvalidArgument;
   if (!system.A.allFinite() || !system.B.allFinite()) return Status::NonFinite;
   Cholesky<S, Nu> r_factor;
   if (const Status s = r_factor.compute(R); !is_ok(s)) return s;
-  for (const auto& q : Q) {
-    if (const Status s = check_psd<S, Nx>(q); !is_ok(s)) return s;
-  }
-  Mat<S, Nx, Nx> P = Q.back();
+  Mat<S, Nx, Nx> Q;
+  const auto checked_precision = [&](std::size_t t) {
+    const Status s = precision_at(t, Q);
+    return is_ok(s) ? check_psd<S, Nx>(Q) : s;
+  };
+  if (const Status s = checked_precision(steps.size()); !is_ok(s)) return s;
+  Mat<S, Nx, Nx> P = Q;
+  symmetrize(P);
   for (std::size_t i = steps.size(); i-- > 0;) {
-    if (const Status s = riccati_step<S, Nx, Nu>(system, R, Q[i], P, steps[i]); !is_ok(s)) return s;
+    if (const Status s = checked_precision(i); !is_ok(s)) return s;
+    if (const Status s = riccati_step<S, Nx, Nu>(system, R, Q, P, steps[i]); !is_ok(s)) return s;
   }
   return Status::Ok;
 }
 
-// Linear part. q holds T = steps.size() + 1 information targets q_t = Q_t r_t.
+// The same with the precisions stored: Q holds T = steps.size() + 1 of them.
 template <typename S, int Nx, int Nu>
-[[nodiscard]] Status update_targets(std::span<const Vec<S, Nx>> q,
+[[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
+                                        const Mat<S, Nu, Nu>& R, std::span<const Mat<S, Nx, Nx>> Q,
+                                        std::span<TrackerStep<S, Nx, Nu>> steps) {
+  if (Q.size() != steps.size() + 1) return Status::InvalidArgument;
+  return factorize_tracking<S, Nx, Nu>(
+      system, R,
+      [Q](std::size_t t, Mat<S, Nx, Nx>& out) {
+        out = Q[t];
+        return Status::Ok;
+      },
+      steps);
+}
+
+// p_t = q_t + (A - B K_t)^T p_{t+1} and k_t = H_t^-1 B^T p_{t+1}.
+template <typename S, int Nx, int Nu>
+[[nodiscard]] Status update_targets(const LinearSystem<S, Nx, Nu>& system,
+                                    std::span<const Vec<S, Nx>> q,
                                     std::span<TrackerStep<S, Nx, Nu>> steps) {
   if (steps.empty() || q.size() != steps.size() + 1) return Status::InvalidArgument;
   for (const auto& v : q) {
@@ -80,8 +106,10 @@ template <typename S, int Nx, int Nu>
   }
   Vec<S, Nx> p = q.back();
   for (std::size_t i = steps.size(); i-- > 0;) {
-    steps[i].feedforward.noalias() = steps[i].target_gain * p;
-    const Vec<S, Nx> next = q[i] + steps[i].closed_loop.transpose() * p;
+    const Vec<S, Nu> bt_p = input_transpose_times(system, p);
+    steps[i].feedforward = steps[i].input_hessian.solve(bt_p);
+    Vec<S, Nx> next = q[i] + transition_transpose_times(system, p);
+    next.noalias() -= steps[i].feedback.transpose() * bt_p;
     p = next;
   }
   return Status::Ok;
@@ -136,7 +164,7 @@ class FixedHorizonTracker {
 
   [[nodiscard]] Status update_targets(std::span<const Vec<S, Nx>> q) {
     if (!factorized_) return Status::InvalidArgument;
-    return birp::update_targets<S, Nx, Nu>(q, active());
+    return birp::update_targets<S, Nx, Nu>(system_, q, active());
   }
 
   [[nodiscard]] Vec<S, Nu> first_control(const Vec<S, Nx>& x0) const {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <concepts>
 #include <vector>
 
 #include <birp/linear_quadratic_tracker.hpp>
@@ -16,10 +17,22 @@ class HorizonTracker {
   [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
                                  const Mat<double, Nu, Nu>& R,
                                  const std::vector<Mat<double, Nx, Nx>>& Q) {
-    if (Q.size() < 2) return Status::InvalidArgument;
+    return factorize(system, R, Q.size(), [&Q](std::size_t t, Mat<double, Nx, Nx>& out) {
+      out = Q[t];
+      return Status::Ok;
+    });
+  }
+
+  // The same for T precisions computed on the way by precision_at(t, Q_t) (a Status).
+  template <typename PrecisionAt>
+  requires std::invocable < PrecisionAt&, std::size_t, Mat<double, Nx, Nx>
+  & > [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
+                                     const Mat<double, Nu, Nu>& R, std::size_t T,
+                                     PrecisionAt&& precision_at) {
+    if (T < 2) return Status::InvalidArgument;
     system_ = system;
-    steps_.assign(Q.size() - 1, TrackerStep<double, Nx, Nu>{});
-    const Status status = factorize_tracking<double, Nx, Nu>(system, R, Q, steps_);
+    steps_.assign(T - 1, TrackerStep<double, Nx, Nu>{});
+    const Status status = factorize_tracking<double, Nx, Nu>(system, R, precision_at, steps_);
     if (!is_ok(status)) steps_.clear();  // not factorized(): nothing half-made is solved on
     return status;
   }
@@ -29,7 +42,7 @@ class HorizonTracker {
   // The optimal states from x0 for the information targets q_t = Q_t r_t.
   [[nodiscard]] Status solve(const std::vector<State>& q, const State& x0,
                              std::vector<State>& states) {
-    if (const Status s = update_targets<double, Nx, Nu>(q, steps_); !is_ok(s)) return s;
+    if (const Status s = update_targets<double, Nx, Nu>(system_, q, steps_); !is_ok(s)) return s;
     states.resize(steps_.size() + 1);
     return roll_out<double, Nx, Nu>(system_, x0, steps_, states, {});
   }

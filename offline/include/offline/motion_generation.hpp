@@ -67,7 +67,8 @@ double largest_position_change(const States<D>& a, const States<D>& b) {
 }
 
 // Everything one generation needs: per arm the targets with and without the relative frame and
-// a tracker, the relative-motion targets, and the stacked tracker of coordinated control.
+// a tracker, the relative-motion targets, and the stacked tracker of coordinated control. Each
+// is bound or factorised when a mode first uses it.
 template <int D>
 class Generator {
  public:
@@ -78,44 +79,38 @@ class Generator {
   Generator(const OfflineModel<D>& model, const OfflineTask<D>& task)
       : model_(model), task_(task) {}
 
-  // Binds the targets; the trackers are factorised when first used (each mode needs only some).
-  [[nodiscard]] Status prepare(bool coordinated) {
+  [[nodiscard]] Status prepare() {
     if (const Status s = make_double_integrator<double, D>(model_.timing.time_step, system_);
         !is_ok(s)) {
       return s;
     }
     for (const Arm arm : {Arm::Left, Arm::Right}) {
       const std::size_t h = index(arm);
-      OfflinePhaseModel<D> fixed_only;
-      if (const Status s = without_relative_frame<D>(model_.of(arm), fixed_only); !is_ok(s))
-        return s;
-      if (const Status s = full_[h].bind(model_.of(arm), task_, arm, model_); !is_ok(s)) return s;
-      if (const Status s = fixed_[h].bind(fixed_only, task_, arm, model_); !is_ok(s)) return s;
       x0_[h] = task_.start[h].origin;
       x0_[h].template tail<D>().setZero();
     }
-    if (!coordinated) return Status::Ok;
-    if (!model_.has_relative_model) return Status::InvalidArgument;
-    return relative_.bind(model_.relative, task_, std::nullopt, model_);
+    return Status::Ok;
   }
 
   // One arm tracking its reference, the relative frame at `other` (ignored without one).
   [[nodiscard]] Status track_arm(Arm arm, bool with_relative_frame, const States<D>& other,
                                  States<D>& out) {
     const std::size_t h = index(arm);
-    const PhaseTargets<D>& targets = with_relative_frame ? full_[h] : fixed_[h];
+    const PhaseTargets<D>* targets = nullptr;
+    if (const Status s = arm_targets(h, with_relative_frame, targets); !is_ok(s)) return s;
     States<D> mean;
-    if (const Status s = targets.means(targets.uses_relative_frame() ? other : States<D>{}, mean);
+    if (const Status s = targets->means(targets->uses_relative_frame() ? other : States<D>{}, mean);
         !is_ok(s)) {
       return s;
     }
     States<D> q(mean.size());
     for (std::size_t t = 0; t < mean.size(); ++t)
-      q[t] = targets.precisions()[t] * mean[t];
-    HorizonTracker<N, D>& tracker = with_relative_frame ? tracker_[h] : fixed_tracker_[h];
+      q[t] = targets->precisions()[t] * mean[t];
+    HorizonTracker<N, D>& tracker = tracker_[with_relative_frame][h];
     if (!tracker.factorized()) {
       const Mat<double, D, D> R = model_.tracking.control_cost * Mat<double, D, D>::Identity();
-      if (const Status s = tracker.factorize(system_, R, targets.precisions()); !is_ok(s)) return s;
+      if (const Status s = tracker.factorize(system_, R, targets->precisions()); !is_ok(s))
+        return s;
     }
     return tracker.solve(q, x0_[h], out);
   }
@@ -124,22 +119,25 @@ class Generator {
   [[nodiscard]] Status track_coordinated(bool with_relative_frames,
                                          const std::array<States<D>, 2>& others,
                                          std::array<States<D>, 2>& out) {
+    if (!model_.has_relative_model) return Status::InvalidArgument;
+    std::array<const PhaseTargets<D>*, 2> targets{};
     std::array<States<D>, 2> mean;
     for (std::size_t h = 0; h < 2; ++h) {
-      const PhaseTargets<D>& targets = with_relative_frames ? full_[h] : fixed_[h];
-      if (const Status s =
-              targets.means(targets.uses_relative_frame() ? others[1 - h] : States<D>{}, mean[h]);
+      if (const Status s = arm_targets(h, with_relative_frames, targets[h]); !is_ok(s)) return s;
+      if (const Status s = targets[h]->means(
+              targets[h]->uses_relative_frame() ? others[1 - h] : States<D>{}, mean[h]);
           !is_ok(s)) {
         return s;
       }
     }
+    if (const Status s = bind_relative_motion(); !is_ok(s)) return s;
     States<D> relative_mean;
     if (const Status s = relative_.means({}, relative_mean); !is_ok(s)) return s;
     std::vector<Stacked> q(relative_mean.size());
     for (std::size_t t = 0; t < q.size(); ++t) {
-      Mat<double, 2 * N, 2 * N> unused;
-      if (const Status s = stacked_target(with_relative_frames, t, mean[0][t], mean[1][t],
-                                          relative_mean[t], unused, q[t]);
+      if (const Status s = coordinated_tracking_information<double, N>(
+              targets[0]->precisions()[t] * mean[0][t], targets[1]->precisions()[t] * mean[1][t],
+              relative_.precisions()[t] * relative_mean[t], model_.tracking.sigma_ctrl, q[t]);
           !is_ok(s)) {
         return s;
       }
@@ -147,10 +145,9 @@ class Generator {
     Stacked x0;
     x0 << x0_[0], x0_[1];
     std::vector<Stacked> stacked;
-    auto& tracker = with_relative_frames ? coordinated_ : fixed_coordinated_;
+    auto& tracker = coordinated_[with_relative_frames];
     if (!tracker.factorized()) {
-      if (const Status s = factorize_coordinated(with_relative_frames, tracker); !is_ok(s))
-        return s;
+      if (const Status s = factorize_coordinated(targets, tracker); !is_ok(s)) return s;
     }
     if (const Status s = tracker.solve(q, x0, stacked); !is_ok(s)) return s;
     for (std::size_t h = 0; h < 2; ++h) {
@@ -162,45 +159,47 @@ class Generator {
   }
 
  private:
-  // The stacked problem's quadratic part: its precisions do not depend on the targets' means.
-  [[nodiscard]] Status factorize_coordinated(bool with_relative_frames,
-                                             HorizonTracker<2 * N, 2 * D>& tracker) const {
-    std::vector<Mat<double, 2 * N, 2 * N>> q(relative_.steps());
-    for (std::size_t t = 0; t < q.size(); ++t) {
-      Stacked unused;
-      if (const Status s = stacked_target(with_relative_frames, t, State::Zero(), State::Zero(),
-                                          State::Zero(), q[t], unused);
-          !is_ok(s)) {
-        return s;
-      }
-    }
-    const Mat<double, 2 * D, 2 * D> stacked_r =
-        model_.tracking.control_cost * Mat<double, 2 * D, 2 * D>::Identity();
-    return tracker.factorize(stack_systems(system_, system_), stacked_r, q);
+  // Arm h's targets with its relative frame (its whole model) or without it.
+  [[nodiscard]] Status arm_targets(std::size_t h, bool with_relative_frame,
+                                   const PhaseTargets<D>*& out) {
+    PhaseTargets<D>& targets = targets_[with_relative_frame][h];
+    out = &targets;
+    if (targets.bound()) return Status::Ok;
+    const Arm arm = h == 0 ? Arm::Left : Arm::Right;
+    if (with_relative_frame) return targets.bind(model_.of(arm), task_, arm, model_);
+    OfflinePhaseModel<D> fixed_only;
+    if (const Status s = without_relative_frame<D>(model_.of(arm), fixed_only); !is_ok(s)) return s;
+    return targets.bind(fixed_only, task_, arm, model_);
   }
 
-  [[nodiscard]] Status stacked_target(bool with_relative_frames, std::size_t t,
-                                      const State& mean_left, const State& mean_right,
-                                      const State& mean_relative, Mat<double, 2 * N, 2 * N>& q,
-                                      Stacked& information) const {
-    const auto& left = (with_relative_frames ? full_[0] : fixed_[0]).precisions()[t];
-    const auto& right = (with_relative_frames ? full_[1] : fixed_[1]).precisions()[t];
-    const auto& relative = relative_.precisions()[t];
-    return coordinated_tracking_target<double, N>(
-        left, State(left * mean_left), right, State(right * mean_right), relative,
-        State(relative * mean_relative), model_.tracking.sigma_ctrl, q, information);
+  [[nodiscard]] Status bind_relative_motion() {
+    if (relative_.bound()) return Status::Ok;
+    return relative_.bind(model_.relative, task_, std::nullopt, model_);
+  }
+
+  // The stacked problem's quadratic part: its precisions do not depend on the targets' means.
+  [[nodiscard]] Status factorize_coordinated(const std::array<const PhaseTargets<D>*, 2>& targets,
+                                             HorizonTracker<2 * N, 2 * D>& tracker) const {
+    const Mat<double, 2 * D, 2 * D> stacked_r =
+        model_.tracking.control_cost * Mat<double, 2 * D, 2 * D>::Identity();
+    return tracker.factorize(stack_systems(system_, system_), stacked_r, relative_.steps(),
+                             [&](std::size_t t, Mat<double, 2 * N, 2 * N>& q) {
+                               Stacked unused;
+                               return coordinated_tracking_target<double, N>(
+                                   targets[0]->precisions()[t], State::Zero(),
+                                   targets[1]->precisions()[t], State::Zero(),
+                                   relative_.precisions()[t], State::Zero(),
+                                   model_.tracking.sigma_ctrl, q, unused);
+                             });
   }
 
   const OfflineModel<D>& model_;
   const OfflineTask<D>& task_;
   LinearSystem<double, N, D> system_;
-  std::array<PhaseTargets<D>, 2> full_;
-  std::array<PhaseTargets<D>, 2> fixed_;
+  std::array<std::array<PhaseTargets<D>, 2>, 2> targets_;  // [with relative frame][arm]
   PhaseTargets<D> relative_;
-  std::array<HorizonTracker<N, D>, 2> tracker_;
-  std::array<HorizonTracker<N, D>, 2> fixed_tracker_;
-  HorizonTracker<2 * N, 2 * D> coordinated_;
-  HorizonTracker<2 * N, 2 * D> fixed_coordinated_;
+  std::array<std::array<HorizonTracker<N, D>, 2>, 2> tracker_;  // [with relative frame][arm]
+  std::array<HorizonTracker<2 * N, 2 * D>, 2> coordinated_;     // [with relative frames]
   std::array<State, 2> x0_{};
 };
 
@@ -211,10 +210,8 @@ template <int D>
                                      const std::vector<Vec<double, 2 * D>>& leader,
                                      GeneratedMotion<D>& out) {
   if (options.max_iterations < 1 || !(options.tolerance >= 0.0)) return Status::InvalidArgument;
-  const bool coordinated =
-      options.mode == GenerationMode::Coordinated || options.mode == GenerationMode::All;
   Generator<D> generator(model, task);
-  if (const Status s = generator.prepare(coordinated); !is_ok(s)) return s;
+  if (const Status s = generator.prepare(); !is_ok(s)) return s;
   out = {};
   out.time_step = model.timing.time_step;
   auto& [left, right] = out.states;

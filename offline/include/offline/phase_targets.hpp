@@ -21,6 +21,7 @@ class PhaseTargets {
   // `arm` is the arm whose model it is; none for the relative-motion model.
   [[nodiscard]] Status bind(const OfflinePhaseModel<D>& model, const OfflineTask<D>& task,
                             std::optional<Arm> arm, const OfflineModel<D>& owner) {
+    bound_ = false;
     std::array<TaskFrame<double, D>, kSlots<kMaxFrames>> frames;
     if (const Status s = arm ? resolve_frames(task, *arm, model, frames)
                              : resolve_relative_motion_frames(task, model, frames);
@@ -42,6 +43,7 @@ class PhaseTargets {
       if (const Status s = reference_.weights_at(phase, weights_[t]); !is_ok(s)) return s;
       if (const Status s = reference_.precision(weights_[t], precision_[t]); !is_ok(s)) return s;
     }
+    bound_ = true;
     return Status::Ok;
   }
 
@@ -62,11 +64,13 @@ class PhaseTargets {
   [[nodiscard]] const std::vector<Precision>& precisions() const { return precision_; }
   [[nodiscard]] bool uses_relative_frame() const { return reference_.uses_relative_frame(); }
   [[nodiscard]] std::size_t steps() const { return weights_.size(); }
+  [[nodiscard]] bool bound() const { return bound_; }
 
  private:
   PhaseReference<double, D, kMaxComponents, kMaxFrames> reference_;
   std::vector<PhaseWeights<double, kMaxComponents>> weights_;
   std::vector<Precision> precision_;
+  bool bound_ = false;
 };
 
 // The model without its relative frame (the fixed frames' product only), where the other arm's

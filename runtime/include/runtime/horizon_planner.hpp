@@ -102,7 +102,7 @@ class HorizonPlanner {
       information_[i] = precision_at(window_first_ + static_cast<long>(i)) * mu;
     }
     const std::span<Step> steps{steps_[static_cast<std::size_t>(active_)].data(), horizon_ - 1};
-    if (const Status s = update_targets<S, Nx, D>({information_.data(), horizon_}, steps);
+    if (const Status s = update_targets<S, Nx, D>(system_, {information_.data(), horizon_}, steps);
         !is_ok(s)) {
       return s;
     }

@@ -65,10 +65,14 @@ struct RiccatiSolution {
   std::vector<Vec<S, D>> controls;
 };
 
+// The tracker's solution in scalar S, on the problem's double integrator (its blocks applied as
+// such) or, with dense, on the same A and B as dense matrices.
 template <typename S, int D>
-RiccatiSolution<S, D> solve_riccati(const RandomProblem<D>& p) {
+RiccatiSolution<S, D> solve_riccati(const RandomProblem<D>& p, bool dense = false) {
   constexpr int Nx = 2 * D;
-  const LinearSystem<S, Nx, D> system{p.system.A.template cast<S>(), p.system.B.template cast<S>()};
+  LinearSystem<S, Nx, D> system;
+  EXPECT_EQ((make_double_integrator<S, D>(static_cast<S>(p.dt), system)), Status::Ok);
+  if (dense) system.integrator_axes = 0;
   std::vector<Mat<S, Nx, Nx>> Q;
   std::vector<Vec<S, Nx>> q;
   for (const auto& m : p.Q)
@@ -77,7 +81,7 @@ RiccatiSolution<S, D> solve_riccati(const RandomProblem<D>& p) {
     q.push_back(v.template cast<S>());
   std::vector<TrackerStep<S, Nx, D>> steps(Q.size() - 1);
   EXPECT_EQ((factorize_tracking<S, Nx, D>(system, p.R.template cast<S>(), Q, steps)), Status::Ok);
-  EXPECT_EQ((update_targets<S, Nx, D>(q, steps)), Status::Ok);
+  EXPECT_EQ((update_targets<S, Nx, D>(system, q, steps)), Status::Ok);
   RiccatiSolution<S, D> out;
   out.states.resize(Q.size());
   out.controls.resize(Q.size() - 1);
@@ -173,7 +177,7 @@ TEST(LinearQuadraticTracker, LinearTermsOnlyMatchFullPass) {
     RandomProblem<3> retargeted = problem;
     for (auto& v : retargeted.q)
       v = testing::random_matrix<double, 6, 1>(rng, 3.0);
-    ASSERT_EQ((update_targets<double, 6, 3>(retargeted.q, cached)), Status::Ok);
+    ASSERT_EQ((update_targets<double, 6, 3>(problem.system, retargeted.q, cached)), Status::Ok);
     std::vector<Vec<double, 6>> states(problem.Q.size());
     ASSERT_EQ((roll_out<double, 6, 3>(problem.system, problem.x0, cached, states, {})), Status::Ok);
     const auto fresh = solve_riccati<double, 3>(retargeted);
@@ -181,6 +185,48 @@ TEST(LinearQuadraticTracker, LinearTermsOnlyMatchFullPass) {
       EXPECT_LT((states[t] - fresh.states[t]).cwiseAbs().maxCoeff(), 1e-12);
     }
   }
+}
+
+// The double integrator's blocks applied as such and as dense matrices are the same
+// arithmetic up to the order of the sums: the solutions agree to round-off.
+TYPED_TEST(RiccatiVersusBatch, IntegratorBlocksAgreeWithDenseProducts) {
+  constexpr int D = TypeParam::kD;
+  Rng rng(4242 + D);
+  for (int i = 0; i < 10; ++i) {
+    const RandomProblem<D> problem(rng, horizon_for(i, rng));
+    const auto blocks = solve_riccati<double, D>(problem);
+    const auto dense = solve_riccati<double, D>(problem, true);
+    double scale = 1.0;
+    double difference = 0.0;
+    for (std::size_t t = 0; t < blocks.states.size(); ++t) {
+      scale = std::max(scale, dense.states[t].cwiseAbs().maxCoeff());
+      difference = std::max(difference, (blocks.states[t] - dense.states[t]).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(difference, 1e-9 * scale) << "problem " << i << " dt " << problem.dt;
+  }
+}
+
+TEST(DoubleIntegrator, BlocksDescribeTheMatricesUntilEdited) {
+  LinearSystem<double, 6, 3> arm;
+  ASSERT_EQ((make_double_integrator<double, 3>(0.04, arm)), Status::Ok);
+  EXPECT_TRUE(matches_integrators(arm));
+  const auto stacked = stack_systems(arm, arm);
+  EXPECT_EQ(stacked.integrator_axes, 3);
+  EXPECT_TRUE(matches_integrators(stacked));
+  const Mat<double, 12, 5> x = Mat<double, 12, 5>::Random();
+  EXPECT_LT((transition_transpose_times(stacked, x) - stacked.A.transpose() * x).norm(), 1e-15);
+  EXPECT_LT((input_transpose_times(stacked, x) - stacked.B.transpose() * x).norm(), 1e-15);
+  const auto four = stack_systems(stacked, stacked);  // four integrators: an axis at a time
+  EXPECT_EQ(four.integrator_axes, 3);
+  EXPECT_TRUE(matches_integrators(four));
+  const Mat<double, 24, 2> y = Mat<double, 24, 2>::Random();
+  EXPECT_LT((transition_transpose_times(four, y) - four.A.transpose() * y).norm(), 1e-15);
+  EXPECT_LT((input_transpose_times(four, y) - four.B.transpose() * y).norm(), 1e-15);
+  LinearSystem<double, 6, 3> other;
+  ASSERT_EQ((make_double_integrator<double, 3>(0.01, other)), Status::Ok);
+  EXPECT_EQ(stack_systems(arm, other).integrator_axes, 0);  // different steps: dense
+  arm.A(0, 1) = 0.5;
+  EXPECT_FALSE(matches_integrators(arm));
 }
 
 TEST(LinearQuadraticTracker, FixedHorizonTrackerMatchesSpanForm) {
@@ -218,7 +264,7 @@ TEST(LinearQuadraticTracker, ConvergesToAStationaryTarget) {
   ASSERT_EQ(
       (factorize_tracking<double, 6, 3>(system, 1e-3 * Mat<double, 3, 3>::Identity(), Q, steps)),
       Status::Ok);
-  ASSERT_EQ((update_targets<double, 6, 3>(q, steps)), Status::Ok);
+  ASSERT_EQ((update_targets<double, 6, 3>(system, q, steps)), Status::Ok);
   std::vector<Vec<double, 6>> states(300);
   ASSERT_EQ((roll_out<double, 6, 3>(system, Vec<double, 6>::Zero(), steps, states, {})),
             Status::Ok);
@@ -295,8 +341,8 @@ TEST(LinearQuadraticTrackerBadInput, BadPrecisionsTargetsAndStates) {
   ASSERT_EQ((factorize_tracking<double, 4, 2>(problem.system, problem.R, Q, steps)), Status::Ok);
   auto q = problem.q;
   q[7][0] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ((update_targets<double, 4, 2>(q, steps)), Status::NonFinite);
-  ASSERT_EQ((update_targets<double, 4, 2>(problem.q, steps)), Status::Ok);
+  EXPECT_EQ((update_targets<double, 4, 2>(problem.system, q, steps)), Status::NonFinite);
+  ASSERT_EQ((update_targets<double, 4, 2>(problem.system, problem.q, steps)), Status::Ok);
   std::vector<Vec<double, 4>> states(12);
   Vec<double, 4> x0 = problem.x0;
   x0[1] = std::numeric_limits<double>::infinity();

@@ -140,7 +140,7 @@ TYPED_TEST(NoAllocation, TrackingFullAndLinearPasses) {
   EXPECT_EQ((make_double_integrator<S, 3>(S(0), system)), Status::InvalidArgument);
   stacked = stack_systems(system, system);
   EXPECT_EQ((factorize_tracking<S, 6, 3>(system, R, Q, steps)), Status::Ok);
-  EXPECT_EQ((update_targets<S, 6, 3>(q, steps)), Status::Ok);
+  EXPECT_EQ((update_targets<S, 6, 3>(system, q, steps)), Status::Ok);
   EXPECT_EQ((roll_out<S, 6, 3>(system, x0, steps, states, controls)), Status::Ok);
   EXPECT_EQ(tracker.factorize(system, R, Q), Status::Ok);
   EXPECT_EQ(tracker.update_targets(q), Status::Ok);
