@@ -93,10 +93,47 @@ void FitPaper2D(benchmark::State& state, Coordination method) {
   }
 }
 
-// What `birp generate` does for coordinated control: bind the three models to the task, the
-// per-step products of experts, one stacked Riccati recursion.
+// What `birp generate` does: bind the models to the task, the per-step products of experts, the
+// Riccati recursions. Generations in `mode` with one MotionGenerator kept, as a caller generating
+// many motions does. Leader-follower is given the leader's motion, so that it times one arm's pass.
+template <int D>
+void keep_generating(benchmark::State& state, GenerationMode mode) {
+  const Workload<D> w(static_cast<int>(state.range(0)));
+  MotionGenerator<D> generator;
+  GeneratedMotion<D> motion;
+  GenerationOptions options;
+  std::vector<Vec<double, 2 * D>> leader;
+  if (mode == GenerationMode::LeaderFollower) {
+    options.mode = GenerationMode::Independent;
+    if (!is_ok(generator.generate(w.model, w.task, options, {}, motion))) std::abort();
+    leader = motion.states[index(options.leader)];
+  }
+  options.mode = mode;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(generator.generate(w.model, w.task, options, leader, motion));
+}
+
+// Coordinated control: both arms in one stacked 4D-state Riccati problem.
 template <int D>
 void GenerateRiccati(benchmark::State& state) {
+  keep_generating<D>(state, GenerationMode::Coordinated);
+}
+
+// One arm: the follower's 2D-state pass behind a given leader motion.
+template <int D>
+void GenerateFollower(benchmark::State& state) {
+  keep_generating<D>(state, GenerationMode::LeaderFollower);
+}
+
+// Both arms independent, each its own 2D-state pass.
+template <int D>
+void GenerateIndependent(benchmark::State& state) {
+  keep_generating<D>(state, GenerationMode::Independent);
+}
+
+// One `birp generate` (coordinated): storage allocated and faulted in each time.
+template <int D>
+void GenerateRiccatiOnce(benchmark::State& state) {
   const Workload<D> w(static_cast<int>(state.range(0)));
   GenerationOptions options;
   options.mode = GenerationMode::Coordinated;
@@ -157,6 +194,10 @@ BENCHMARK_TEMPLATE(Fit, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(Fit, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(GenerateRiccati, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(GenerateRiccati, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(GenerateRiccatiOnce, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(GenerateRiccatiOnce, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(GenerateFollower, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(GenerateIndependent, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(GenerateDense, 3)->Arg(200)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(GenerateDense, 7)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(1);
 // The dense normal matrix at T = 1000 is 5994^2 (D = 3, 0.3 GB, its lifted Su 0.6 GB) and

@@ -12,6 +12,20 @@ namespace birp {
 // agree to the regulariser. Smooth in Sigma (a reference changing with the phase gives a Q that
 // changes smoothly) and two Cholesky factorisations, no eigen-decomposition: it runs once per
 // horizon step on the robot.
+//
+// bounded_symmetric_precision is the computation alone, for a caller that has made Sigma
+// symmetric itself and checked the bounds once (a phase reference, every step); a
+// non-finite or non-positive-definite Sigma is still reported by the factorisation.
+template <typename S, int N>
+[[nodiscard]] Status bounded_symmetric_precision(const Mat<S, N, N>& covariance, S min_precision,
+                                                 S max_precision, Mat<S, N, N>& out) {
+  Cholesky<S, N> factor;
+  const Mat<S, N, N> padded = covariance + (S(1) / max_precision) * Mat<S, N, N>::Identity();
+  if (const Status s = factor.compute(padded); !is_ok(s)) return s;
+  out = factor.inverse() + min_precision * Mat<S, N, N>::Identity();
+  return Status::Ok;
+}
+
 template <typename S, int N>
 [[nodiscard]] Status bounded_precision(const Mat<S, N, N>& covariance, S min_precision,
                                        S max_precision, Mat<S, N, N>& out) {
@@ -20,11 +34,7 @@ template <typename S, int N>
   }
   if (!(min_precision > S(0)) || !(max_precision >= min_precision)) return Status::InvalidArgument;
   if (!is_symmetric<S, N>(covariance)) return Status::NotPositiveDefinite;
-  Cholesky<S, N> factor;
-  const Mat<S, N, N> padded = covariance + (S(1) / max_precision) * Mat<S, N, N>::Identity();
-  if (const Status s = factor.compute(padded); !is_ok(s)) return s;
-  out = factor.inverse() + min_precision * Mat<S, N, N>::Identity();
-  return Status::Ok;
+  return bounded_symmetric_precision<S, N>(covariance, min_precision, max_precision, out);
 }
 
 }  // namespace birp

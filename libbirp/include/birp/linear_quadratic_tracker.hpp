@@ -54,38 +54,44 @@ template <typename S, int Nx, int Nu>
 }
 
 // Quadratic part over T = steps.size() + 1 precisions, Q_t written by precision_at(t, Q_t) (a
-// Status), each checked PSD: a caller can compute them as the recursion needs them instead of
-// storing T of them.
-template <typename S, int Nx, int Nu, typename PrecisionAt>
-requires std::invocable < PrecisionAt&, std::size_t, Mat<S, Nx, Nx>
-& > [[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
-                                            const Mat<S, Nu, Nu>& R, PrecisionAt&& precision_at,
-                                            std::span<TrackerStep<S, Nx, Nu>> steps) {
+// Status) as the recursion needs it instead of T of them stored. The caller vouches for them
+// being PSD (precisions it made so, e.g. bounded or summed from bounded ones); debug builds
+// check each.
+template <typename F, typename S, int Nx>
+concept PrecisionSource = std::invocable < F&,
+        std::size_t, Mat<S, Nx, Nx>
+& > ;
+
+template <typename S, int Nx, int Nu, PrecisionSource<S, Nx> PrecisionAt>
+[[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
+                                        const Mat<S, Nu, Nu>& R, PrecisionAt&& precision_at,
+                                        std::span<TrackerStep<S, Nx, Nu>> steps) {
   if (steps.empty()) return Status::InvalidArgument;
   if (!system.A.allFinite() || !system.B.allFinite()) return Status::NonFinite;
   Cholesky<S, Nu> r_factor;
   if (const Status s = r_factor.compute(R); !is_ok(s)) return s;
   Mat<S, Nx, Nx> Q;
-  const auto checked_precision = [&](std::size_t t) {
-    const Status s = precision_at(t, Q);
-    return is_ok(s) ? check_psd<S, Nx>(Q) : s;
-  };
-  if (const Status s = checked_precision(steps.size()); !is_ok(s)) return s;
+  if (const Status s = precision_at(steps.size(), Q); !is_ok(s)) return s;
+  assert(is_ok(check_psd<S, Nx>(Q)));
   Mat<S, Nx, Nx> P = Q;
   symmetrize(P);
   for (std::size_t i = steps.size(); i-- > 0;) {
-    if (const Status s = checked_precision(i); !is_ok(s)) return s;
+    if (const Status s = precision_at(i, Q); !is_ok(s)) return s;
+    assert(is_ok(check_psd<S, Nx>(Q)));
     if (const Status s = riccati_step<S, Nx, Nu>(system, R, Q, P, steps[i]); !is_ok(s)) return s;
   }
   return Status::Ok;
 }
 
-// The same with the precisions stored: Q holds T = steps.size() + 1 of them.
+// The same with the precisions stored: Q holds T = steps.size() + 1 of them, each checked PSD.
 template <typename S, int Nx, int Nu>
 [[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
                                         const Mat<S, Nu, Nu>& R, std::span<const Mat<S, Nx, Nx>> Q,
                                         std::span<TrackerStep<S, Nx, Nu>> steps) {
   if (Q.size() != steps.size() + 1) return Status::InvalidArgument;
+  for (const auto& q : Q) {
+    if (const Status s = check_psd<S, Nx>(q); !is_ok(s)) return s;
+  }
   return factorize_tracking<S, Nx, Nu>(
       system, R,
       [Q](std::size_t t, Mat<S, Nx, Nx>& out) {

@@ -87,7 +87,7 @@ template <typename S, int Nx, int Nu>
 // integrator per call for the systems the project builds (one, or two of the same size), an axis
 // per call otherwise.
 template <int Nu, typename Apply>
-void for_each_integrator(int axes, Apply apply) {
+EIGEN_ALWAYS_INLINE void for_each_integrator(int axes, Apply apply) {
   if (axes == Nu) {
     apply(std::integral_constant<int, Nu>{}, 0, Nu, 0);
     return;
@@ -107,9 +107,11 @@ void for_each_integrator(int axes, Apply apply) {
 }
 
 // A^T X.
+// Always inlined, like Eigen's own small kernels: at the runtime's sizes a call costs more than
+// the block operations themselves.
 template <typename S, int Nx, int Nu, int C>
-[[nodiscard]] Mat<S, Nx, C> transition_transpose_times(const LinearSystem<S, Nx, Nu>& system,
-                                                       const Mat<S, Nx, C>& x) {
+[[nodiscard]] EIGEN_ALWAYS_INLINE Mat<S, Nx, C> transition_transpose_times(
+    const LinearSystem<S, Nx, Nu>& system, const Mat<S, Nx, C>& x) {
   if (system.integrator_axes == 0) return system.A.transpose() * x;
   Mat<S, Nx, C> out = x;  // A^T = [[I, 0], [dt I, I]] per integrator
   for_each_integrator<Nu>(system.integrator_axes, [&](auto rows, int position, int velocity, int) {
@@ -122,8 +124,8 @@ template <typename S, int Nx, int Nu, int C>
 
 // B^T X.
 template <typename S, int Nx, int Nu, int C>
-[[nodiscard]] Mat<S, Nu, C> input_transpose_times(const LinearSystem<S, Nx, Nu>& system,
-                                                  const Mat<S, Nx, C>& x) {
+[[nodiscard]] EIGEN_ALWAYS_INLINE Mat<S, Nu, C> input_transpose_times(
+    const LinearSystem<S, Nx, Nu>& system, const Mat<S, Nx, C>& x) {
   if (system.integrator_axes == 0) return system.B.transpose() * x;
   const S dt = system.integrator_step;
   const S half_dt2 = S(0.5) * dt * dt;  // as make_double_integrator writes B

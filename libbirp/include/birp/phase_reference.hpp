@@ -46,6 +46,7 @@ class PhaseReference {
         model.frames > kSlots<P> || frames.size() != model.frames) {
       return Status::InvalidArgument;
     }
+    if (!std::isfinite(min_precision) || !std::isfinite(max_precision)) return Status::NonFinite;
     if (!(min_precision > S(0)) || !(max_precision >= min_precision))
       return Status::InvalidArgument;
     relative_ = -1;
@@ -136,7 +137,7 @@ class PhaseReference {
     for (std::size_t k = 0; k < components_; ++k)
       covariance += w.h[k] * component_[k].covariance;
     symmetrize(covariance);
-    return bounded_precision<S, N>(covariance, min_precision_, max_precision_, out);
+    return bounded_symmetric_precision<S, N>(covariance, min_precision_, max_precision_, out);
   }
 
   [[nodiscard]] bool bound() const { return bound_; }

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <concepts>
 #include <vector>
 
 #include <birp/linear_quadratic_tracker.hpp>
@@ -17,18 +16,21 @@ class HorizonTracker {
   [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
                                  const Mat<double, Nu, Nu>& R,
                                  const std::vector<Mat<double, Nx, Nx>>& Q) {
+    for (const auto& q : Q) {
+      if (const Status s = check_psd<double, Nx>(q); !is_ok(s)) return s;
+    }
     return factorize(system, R, Q.size(), [&Q](std::size_t t, Mat<double, Nx, Nx>& out) {
       out = Q[t];
       return Status::Ok;
     });
   }
 
-  // The same for T precisions computed on the way by precision_at(t, Q_t) (a Status).
-  template <typename PrecisionAt>
-  requires std::invocable < PrecisionAt&, std::size_t, Mat<double, Nx, Nx>
-  & > [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
-                                     const Mat<double, Nu, Nu>& R, std::size_t T,
-                                     PrecisionAt&& precision_at) {
+  // The same for T precisions computed on the way by precision_at(t, Q_t) (a Status), PSD by
+  // the caller's construction (factorize_tracking).
+  template <PrecisionSource<double, Nx> PrecisionAt>
+  [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
+                                 const Mat<double, Nu, Nu>& R, std::size_t T,
+                                 PrecisionAt&& precision_at) {
     if (T < 2) return Status::InvalidArgument;
     system_ = system;
     steps_.assign(T - 1, TrackerStep<double, Nx, Nu>{});
@@ -38,6 +40,7 @@ class HorizonTracker {
   }
 
   [[nodiscard]] bool factorized() const { return !steps_.empty(); }
+  void forget() { steps_.clear(); }  // keeps the storage for the next factorize
 
   // The optimal states from x0 for the information targets q_t = Q_t r_t.
   [[nodiscard]] Status solve(const std::vector<State>& q, const State& x0,

@@ -68,7 +68,8 @@ double largest_position_change(const States<D>& a, const States<D>& b) {
 
 // Everything one generation needs: per arm the targets with and without the relative frame and
 // a tracker, the relative-motion targets, and the stacked tracker of coordinated control. Each
-// is bound or factorised when a mode first uses it.
+// is bound or factorised when a mode first uses it; begin() forgets them but keeps their
+// storage, so that the next generation writes into memory already touched.
 template <int D>
 class Generator {
  public:
@@ -76,17 +77,27 @@ class Generator {
   using State = Vec<double, N>;
   using Stacked = Vec<double, 2 * N>;
 
-  Generator(const OfflineModel<D>& model, const OfflineTask<D>& task)
-      : model_(model), task_(task) {}
-
-  [[nodiscard]] Status prepare() {
-    if (const Status s = make_double_integrator<double, D>(model_.timing.time_step, system_);
+  [[nodiscard]] Status begin(const OfflineModel<D>& model, const OfflineTask<D>& task) {
+    model_ = &model;
+    task_ = &task;
+    for (auto& per_arm : targets_) {
+      for (PhaseTargets<D>& t : per_arm)
+        t.unbind();
+    }
+    relative_.unbind();
+    for (auto& per_arm : tracker_) {
+      for (HorizonTracker<N, D>& t : per_arm)
+        t.forget();
+    }
+    for (HorizonTracker<2 * N, 2 * D>& t : coordinated_)
+      t.forget();
+    if (const Status s = make_double_integrator<double, D>(model_->timing.time_step, system_);
         !is_ok(s)) {
       return s;
     }
     for (const Arm arm : {Arm::Left, Arm::Right}) {
       const std::size_t h = index(arm);
-      x0_[h] = task_.start[h].origin;
+      x0_[h] = task_->start[h].origin;
       x0_[h].template tail<D>().setZero();
     }
     return Status::Ok;
@@ -108,7 +119,7 @@ class Generator {
       q[t] = targets->precisions()[t] * mean[t];
     HorizonTracker<N, D>& tracker = tracker_[with_relative_frame][h];
     if (!tracker.factorized()) {
-      const Mat<double, D, D> R = model_.tracking.control_cost * Mat<double, D, D>::Identity();
+      const Mat<double, D, D> R = model_->tracking.control_cost * Mat<double, D, D>::Identity();
       if (const Status s = tracker.factorize(system_, R, targets->precisions()); !is_ok(s))
         return s;
     }
@@ -119,7 +130,7 @@ class Generator {
   [[nodiscard]] Status track_coordinated(bool with_relative_frames,
                                          const std::array<States<D>, 2>& others,
                                          std::array<States<D>, 2>& out) {
-    if (!model_.has_relative_model) return Status::InvalidArgument;
+    if (!model_->has_relative_model) return Status::InvalidArgument;
     std::array<const PhaseTargets<D>*, 2> targets{};
     std::array<States<D>, 2> mean;
     for (std::size_t h = 0; h < 2; ++h) {
@@ -137,7 +148,7 @@ class Generator {
     for (std::size_t t = 0; t < q.size(); ++t) {
       if (const Status s = coordinated_tracking_information<double, N>(
               targets[0]->precisions()[t] * mean[0][t], targets[1]->precisions()[t] * mean[1][t],
-              relative_.precisions()[t] * relative_mean[t], model_.tracking.sigma_ctrl, q[t]);
+              relative_.precisions()[t] * relative_mean[t], model_->tracking.sigma_ctrl, q[t]);
           !is_ok(s)) {
         return s;
       }
@@ -166,22 +177,23 @@ class Generator {
     out = &targets;
     if (targets.bound()) return Status::Ok;
     const Arm arm = h == 0 ? Arm::Left : Arm::Right;
-    if (with_relative_frame) return targets.bind(model_.of(arm), task_, arm, model_);
+    if (with_relative_frame) return targets.bind(model_->of(arm), *task_, arm, *model_);
     OfflinePhaseModel<D> fixed_only;
-    if (const Status s = without_relative_frame<D>(model_.of(arm), fixed_only); !is_ok(s)) return s;
-    return targets.bind(fixed_only, task_, arm, model_);
+    if (const Status s = without_relative_frame<D>(model_->of(arm), fixed_only); !is_ok(s))
+      return s;
+    return targets.bind(fixed_only, *task_, arm, *model_);
   }
 
   [[nodiscard]] Status bind_relative_motion() {
     if (relative_.bound()) return Status::Ok;
-    return relative_.bind(model_.relative, task_, std::nullopt, model_);
+    return relative_.bind(model_->relative, *task_, std::nullopt, *model_);
   }
 
   // The stacked problem's quadratic part: its precisions do not depend on the targets' means.
   [[nodiscard]] Status factorize_coordinated(const std::array<const PhaseTargets<D>*, 2>& targets,
                                              HorizonTracker<2 * N, 2 * D>& tracker) const {
     const Mat<double, 2 * D, 2 * D> stacked_r =
-        model_.tracking.control_cost * Mat<double, 2 * D, 2 * D>::Identity();
+        model_->tracking.control_cost * Mat<double, 2 * D, 2 * D>::Identity();
     return tracker.factorize(stack_systems(system_, system_), stacked_r, relative_.steps(),
                              [&](std::size_t t, Mat<double, 2 * N, 2 * N>& q) {
                                Stacked unused;
@@ -189,12 +201,12 @@ class Generator {
                                    targets[0]->precisions()[t], State::Zero(),
                                    targets[1]->precisions()[t], State::Zero(),
                                    relative_.precisions()[t], State::Zero(),
-                                   model_.tracking.sigma_ctrl, q, unused);
+                                   model_->tracking.sigma_ctrl, q, unused);
                              });
   }
 
-  const OfflineModel<D>& model_;
-  const OfflineTask<D>& task_;
+  const OfflineModel<D>* model_ = nullptr;
+  const OfflineTask<D>* task_ = nullptr;
   LinearSystem<double, N, D> system_;
   std::array<std::array<PhaseTargets<D>, 2>, 2> targets_;  // [with relative frame][arm]
   PhaseTargets<D> relative_;
@@ -205,13 +217,12 @@ class Generator {
 
 // generate_motion without its final check.
 template <int D>
-[[nodiscard]] Status generate_states(const OfflineModel<D>& model, const OfflineTask<D>& task,
-                                     const GenerationOptions& options,
+[[nodiscard]] Status generate_states(Generator<D>& generator, const OfflineModel<D>& model,
+                                     const OfflineTask<D>& task, const GenerationOptions& options,
                                      const std::vector<Vec<double, 2 * D>>& leader,
                                      GeneratedMotion<D>& out) {
   if (options.max_iterations < 1 || !(options.tolerance >= 0.0)) return Status::InvalidArgument;
-  Generator<D> generator(model, task);
-  if (const Status s = generator.prepare(); !is_ok(s)) return s;
+  if (const Status s = generator.begin(model, task); !is_ok(s)) return s;
   out = {};
   out.time_step = model.timing.time_step;
   auto& [left, right] = out.states;
@@ -294,23 +305,45 @@ using blob::kMaxPlausiblePosition;
 // length or a motion farther than kMaxPlausiblePosition from the origin; NonFinite for one that
 // left the floating-point range (both from an absurd task or leader: never an output); the
 // failing libbirp call's status otherwise.
+//
+// The generator keeps its storage between calls: the next generation writes the targets, the
+// Riccati steps and the buffers again instead of allocating and faulting them in again (on this
+// project's machines first-touch page faults were more than half of a D = 7 generation). Keep
+// one where many motions are generated: `birp paper`, the Python module, a sweep.
+template <int D>
+class MotionGenerator {
+ public:
+  [[nodiscard]] Status generate(const OfflineModel<D>& model, const OfflineTask<D>& task,
+                                const GenerationOptions& options,
+                                const std::vector<Vec<double, 2 * D>>& leader,
+                                GeneratedMotion<D>& out) {
+    if (const Status s = detail::generate_states<D>(generator_, model, task, options, leader, out);
+        !is_ok(s)) {
+      return s;
+    }
+    for (const detail::States<D>& states : out.states) {
+      for (const Vec<double, 2 * D>& x : states) {
+        if (!x.allFinite()) return Status::NonFinite;
+        if (x.template head<D>().cwiseAbs().maxCoeff() > kMaxPlausiblePosition) {
+          return Status::InvalidArgument;
+        }
+      }
+    }
+    return Status::Ok;
+  }
+
+ private:
+  detail::Generator<D> generator_;
+};
+
+// One generation, with storage of its own.
 template <int D>
 [[nodiscard]] Status generate_motion(const OfflineModel<D>& model, const OfflineTask<D>& task,
                                      const GenerationOptions& options,
                                      const std::vector<Vec<double, 2 * D>>& leader,
                                      GeneratedMotion<D>& out) {
-  if (const Status s = detail::generate_states<D>(model, task, options, leader, out); !is_ok(s)) {
-    return s;
-  }
-  for (const detail::States<D>& states : out.states) {
-    for (const Vec<double, 2 * D>& x : states) {
-      if (!x.allFinite()) return Status::NonFinite;
-      if (x.template head<D>().cwiseAbs().maxCoeff() > kMaxPlausiblePosition) {
-        return Status::InvalidArgument;
-      }
-    }
-  }
-  return Status::Ok;
+  MotionGenerator<D> generator;
+  return generator.generate(model, task, options, leader, out);
 }
 
 extern template Status generate_motion<2>(const OfflineModel<2>&, const OfflineTask<2>&,

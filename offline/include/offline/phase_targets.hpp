@@ -65,6 +65,7 @@ class PhaseTargets {
   [[nodiscard]] bool uses_relative_frame() const { return reference_.uses_relative_frame(); }
   [[nodiscard]] std::size_t steps() const { return weights_.size(); }
   [[nodiscard]] bool bound() const { return bound_; }
+  void unbind() { bound_ = false; }  // keeps the storage for the next bind
 
  private:
   PhaseReference<double, D, kMaxComponents, kMaxFrames> reference_;
