@@ -105,9 +105,8 @@ class Cholesky {
   [[nodiscard]] Vec<S, N> solve_upper(const Vec<S, N>& b) const { return solve_upper<1>(b); }
   [[nodiscard]] Vec<S, N> solve(const Vec<S, N>& b) const { return solve<1>(b); }
 
-  // M^-1 = L^-T L^-1, with L^-1 lower triangular (forward substitution below the diagonal
-  // only). Once per step in a tracking precision, so it is worth the triangle.
-  [[nodiscard]] Mat<S, N, N> inverse() const {
+  // L^-1, lower triangular (forward substitution below the diagonal only).
+  [[nodiscard]] Mat<S, N, N> lower_inverse() const {
     Mat<S, N, N> l_inverse = Mat<S, N, N>::Zero();
     for (int c = 0; c < N; ++c) {
       l_inverse(c, c) = inverse_diagonal_[c];
@@ -118,6 +117,12 @@ class Cholesky {
         l_inverse(i, c) = v * inverse_diagonal_[i];
       }
     }
+    return l_inverse;
+  }
+
+  // M^-1 = L^-T L^-1. Once per step in a tracking precision, so it is worth the triangle.
+  [[nodiscard]] Mat<S, N, N> inverse() const {
+    const Mat<S, N, N> l_inverse = lower_inverse();
     Mat<S, N, N> out = l_inverse.transpose() * l_inverse;
     symmetrize(out);
     return out;

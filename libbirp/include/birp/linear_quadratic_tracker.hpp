@@ -21,11 +21,13 @@ namespace birp {
 // on A, B, Q_t, R only) and is cached while the precisions do not change; update_targets() is the
 // linear part (p_t, k_t: matrix-vector products only), re-run for every new target sequence.
 
+// H_t = R + B^T P_{t+1} B = L L^T enters the linear pass as L^-1: k_t = L^-T L^-1 B^T p by two
+// small products, not a chain of substitutions (the pass runs every control cycle on the robot).
 template <typename S, int Nx, int Nu>
 struct TrackerStep {
-  Mat<S, Nu, Nx> feedback = Mat<S, Nu, Nx>::Zero();  // K_t
-  Cholesky<S, Nu> input_hessian;                     // R + B^T P_{t+1} B, factorised
-  Vec<S, Nu> feedforward = Vec<S, Nu>::Zero();       // k_t
+  Mat<S, Nu, Nx> feedback = Mat<S, Nu, Nx>::Zero();      // K_t
+  Mat<S, Nu, Nu> hessian_root = Mat<S, Nu, Nu>::Zero();  // L^-1
+  Vec<S, Nu> feedforward = Vec<S, Nu>::Zero();           // k_t
 };
 
 // One step of the quadratic part's backward recursion: from the value matrix P = P_{t+1}, the
@@ -41,12 +43,11 @@ template <typename S, int Nx, int Nu>
   assert(matches_integrators(system));
   const Mat<S, Nx, Nx> pa = transition_transpose_times(system, P).transpose();  // P symmetric
   const Mat<S, Nx, Nu> pb = input_transpose_times(system, P).transpose();
-  if (const Status s = step.input_hessian.compute(R + input_transpose_times(system, pb));
-      !is_ok(s)) {
-    return s;
-  }
-  const Mat<S, Nu, Nx> w = step.input_hessian.solve_lower(input_transpose_times(system, pa));
-  step.feedback = step.input_hessian.solve_upper(w);
+  Cholesky<S, Nu> hessian;
+  if (const Status s = hessian.compute(R + input_transpose_times(system, pb)); !is_ok(s)) return s;
+  const Mat<S, Nu, Nx> w = hessian.solve_lower(input_transpose_times(system, pa));
+  step.feedback = hessian.solve_upper(w);
+  step.hessian_root = hessian.lower_inverse();
   P = Q + transition_transpose_times(system, pa);
   P.noalias() -= w.transpose() * w;
   symmetrize(P);
@@ -110,11 +111,16 @@ template <typename S, int Nx, int Nu>
   for (const auto& v : q) {
     if (!v.allFinite()) return Status::NonFinite;
   }
+  // Dense matrix-vector products here: at the robot's sizes they unroll into registers, where
+  // the blocks' temporaries stall this serial recursion (and at 28 states they are still a
+  // small part of a step).
   Vec<S, Nx> p = q.back();
   for (std::size_t i = steps.size(); i-- > 0;) {
-    const Vec<S, Nu> bt_p = input_transpose_times(system, p);
-    steps[i].feedforward = steps[i].input_hessian.solve(bt_p);
-    Vec<S, Nx> next = q[i] + transition_transpose_times(system, p);
+    const Vec<S, Nu> bt_p = system.B.transpose() * p;
+    const Vec<S, Nu> whitened = steps[i].hessian_root * bt_p;
+    steps[i].feedforward.noalias() = steps[i].hessian_root.transpose() * whitened;
+    Vec<S, Nx> next = q[i];
+    next.noalias() += system.A.transpose() * p;
     next.noalias() -= steps[i].feedback.transpose() * bt_p;
     p = next;
   }
