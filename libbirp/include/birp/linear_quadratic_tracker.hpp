@@ -34,8 +34,9 @@ struct TrackerStep {
 // step's gains and, in place, P = P_t for the step's Q_t. With H = R + B^T P B = L L^T and
 // G = B^T P A: K = H^-1 G and P_t = Q_t + A^T P A - W^T W, W = L^-1 G (the Schur complement;
 // the Joseph form would cost two dense Nx^3 products more and A, B here apply in O(Nx^2)).
-// Inputs are not validated here (factorize_tracking does that); a non-positive-definite H or a
-// non-finite P is still reported. Lets a caller spread a factorisation over control cycles.
+// P must be symmetric (a symmetrised precision, or the previous step's P). Inputs are not
+// validated here (factorize_tracking does that); a non-positive-definite H or a non-finite P is
+// still reported. Lets a caller spread a factorisation over control cycles.
 template <typename S, int Nx, int Nu>
 [[nodiscard]] Status riccati_step(const LinearSystem<S, Nx, Nu>& system, const Mat<S, Nu, Nu>& R,
                                   const Mat<S, Nx, Nx>& Q, Mat<S, Nx, Nx>& P,
@@ -54,21 +55,23 @@ template <typename S, int Nx, int Nu>
   return P.allFinite() ? Status::Ok : Status::NonFinite;
 }
 
-// Quadratic part over T = steps.size() + 1 precisions, Q_t written by precision_at(t, Q_t) (a
-// Status) as the recursion needs it instead of T of them stored. The caller vouches for them
-// being PSD (precisions it made so, e.g. bounded or summed from bounded ones); debug builds
-// check each.
+// A callable writing Q_t: Status precision_at(std::size_t t, Mat<S, Nx, Nx>& out).
 template <typename F, typename S, int Nx>
-concept PrecisionSource = std::invocable < F&,
-        std::size_t, Mat<S, Nx, Nx>
-& > ;
+concept PrecisionSource = requires(F& precision_at, std::size_t t, Mat<S, Nx, Nx>& out) {
+  { precision_at(t, out) } -> std::convertible_to<Status>;
+};
 
+// Quadratic part over T = steps.size() + 1 precisions, Q_t written by precision_at(t, Q_t) as
+// the recursion needs it instead of T of them stored. The caller vouches for them being PSD
+// (precisions it made so, e.g. bounded or summed from bounded ones); debug builds check each.
+// A system whose integrator_axes does not describe its A and B is refused.
 template <typename S, int Nx, int Nu, PrecisionSource<S, Nx> PrecisionAt>
 [[nodiscard]] Status factorize_tracking(const LinearSystem<S, Nx, Nu>& system,
                                         const Mat<S, Nu, Nu>& R, PrecisionAt&& precision_at,
                                         std::span<TrackerStep<S, Nx, Nu>> steps) {
   if (steps.empty()) return Status::InvalidArgument;
   if (!system.A.allFinite() || !system.B.allFinite()) return Status::NonFinite;
+  if (!matches_integrators(system)) return Status::InvalidArgument;
   Cholesky<S, Nu> r_factor;
   if (const Status s = r_factor.compute(R); !is_ok(s)) return s;
   Mat<S, Nx, Nx> Q;

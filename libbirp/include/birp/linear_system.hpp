@@ -128,8 +128,8 @@ template <typename S, int Nx, int Nu, int C>
     const LinearSystem<S, Nx, Nu>& system, const Mat<S, Nx, C>& x) {
   if (system.integrator_axes == 0) return system.B.transpose() * x;
   const S dt = system.integrator_step;
-  const S half_dt2 = S(0.5) * dt * dt;  // as make_double_integrator writes B
-  Mat<S, Nu, C> out;                    // B^T = [dt^2/2 I, dt I] per integrator
+  const S half_dt2 = S(0.5) * dt * dt;        // as make_double_integrator writes B
+  Mat<S, Nu, C> out = Mat<S, Nu, C>::Zero();  // B^T = [dt^2/2 I, dt I] per integrator
   for_each_integrator<Nu>(system.integrator_axes, [&](auto rows, int position, int velocity,
                                                       int control) {
     constexpr int kRows = decltype(rows)::value;

@@ -16,6 +16,7 @@ class HorizonTracker {
   [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
                                  const Mat<double, Nu, Nu>& R,
                                  const std::vector<Mat<double, Nx, Nx>>& Q) {
+    forget();  // not factorized() on a refusal: nothing half-made is solved on
     for (const auto& q : Q) {
       if (const Status s = check_psd<double, Nx>(q); !is_ok(s)) return s;
     }

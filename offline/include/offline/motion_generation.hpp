@@ -309,7 +309,7 @@ using blob::kMaxPlausiblePosition;
 // The generator keeps its storage between calls: the next generation writes the targets, the
 // Riccati steps and the buffers again instead of allocating and faulting them in again (on this
 // project's machines first-touch page faults were more than half of a D = 7 generation). Keep
-// one where many motions are generated: `birp paper`, the Python module, a sweep.
+// one where many large motions are generated (generate_motion below makes a fresh one).
 template <int D>
 class MotionGenerator {
  public:
