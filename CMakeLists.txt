@@ -14,6 +14,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(BIRP_HOSTED "Build the Linux parts: offline tool, drivers, the runtime's Linux side" ON)
 option(BIRP_BUILD_OFFLINE "Build the workstation tool (offline/; needs BIRP_HOSTED)" ON)
 option(BIRP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BIRP_BUILD_BENCHMARKS "Build the Google Benchmark programs (tests/bench/)" ON)
 # The Python module: AUTO builds it when python3-dev and pybind11-dev are there (and says why
 # not otherwise), ON requires them, OFF skips it. Never in cross builds: no interpreter there.
 set(BIRP_BUILD_PYTHON AUTO CACHE STRING "Build the Python module (python/): AUTO, ON or OFF")

@@ -1,11 +1,24 @@
-# Google Benchmark programs: built with the project, run by hand or by scripts/bench, never as
-# tests (speed is measured here, not asserted).
+# Google Benchmark programs: built with the project and run by hand (docs/performance.md). Speed
+# is measured here, never asserted. Each program also runs once, briefly, as the test
+# bench.<program> (label bench), so that a benchmark that no longer runs, reports an error, or
+# allocates where it counts allocations fails a test instead of waiting for the next measurement.
 find_package(benchmark REQUIRED)
 
+# birp_benchmark(name [SMOKE_FILTER regex] sources...): SMOKE_FILTER selects what the test runs
+# (Google Benchmark's --benchmark_filter; a leading - leaves out what matches).
 function(birp_benchmark name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SMOKE_FILTER" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE birp::birp birp_test_support benchmark::benchmark_main
                                         birp_warnings)
+  if(NOT arg_SMOKE_FILTER)
+    set(arg_SMOKE_FILTER ".")
+  endif()
+  add_test(NAME bench.${name}
+           COMMAND ${name} --benchmark_min_time=0.01 --benchmark_filter=${arg_SMOKE_FILTER})
+  set_tests_properties(bench.${name} PROPERTIES
+    LABELS bench
+    FAIL_REGULAR_EXPRESSION "ERROR OCCURRED;allocs=[1-9]")
 endfunction()
 
 birp_benchmark(libbirp_bench product_of_experts_bench.cpp linear_quadratic_tracker_bench.cpp
@@ -16,7 +29,8 @@ if(BIRP_HOSTED)
   target_link_libraries(runtime_bench PRIVATE birp::runtime)
   target_compile_definitions(runtime_bench PRIVATE BIRP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
   if(TARGET birp_offline)
-    birp_benchmark(offline_bench offline_bench.cpp)
+    # The dense batch oracle at T = 200 takes minutes and gigabytes: measured, not smoke-run.
+    birp_benchmark(offline_bench SMOKE_FILTER -GenerateDense offline_bench.cpp)
     target_link_libraries(offline_bench PRIVATE birp_offline)
   endif()
 endif()
