@@ -10,8 +10,8 @@ namespace birp {
 // (min_precision, max_precision + min_precision). The floor keeps every direction tracked a
 // little where demonstrations disagree; the ceiling keeps Riccati well conditioned where they
 // agree to the regulariser. Smooth in Sigma (a reference changing with the phase gives a Q that
-// changes smoothly) and two Cholesky factorisations, no eigen-decomposition: it runs once per
-// horizon step on the robot.
+// changes smoothly) and one inversion, no eigen-decomposition: it runs once per horizon step on
+// the robot.
 //
 // bounded_symmetric_precision is the computation alone, for a caller that has made Sigma
 // symmetric itself and checked the bounds once (a phase reference, every step); a
@@ -19,10 +19,10 @@ namespace birp {
 template <typename S, int N>
 [[nodiscard]] Status bounded_symmetric_precision(const Mat<S, N, N>& covariance, S min_precision,
                                                  S max_precision, Mat<S, N, N>& out) {
-  Cholesky<S, N> factor;
-  const Mat<S, N, N> padded = covariance + (S(1) / max_precision) * Mat<S, N, N>::Identity();
-  if (const Status s = factor.compute(padded); !is_ok(s)) return s;
-  out = factor.inverse() + min_precision * Mat<S, N, N>::Identity();
+  Mat<S, N, N> padded = covariance;
+  padded.diagonal().array() += S(1) / max_precision;
+  if (const Status s = invert_positive_definite<S, N>(padded, out); !is_ok(s)) return s;
+  out.diagonal().array() += min_precision;
   return Status::Ok;
 }
 

@@ -66,9 +66,12 @@ class PhaseReference {
         return Status::InvalidArgument;
       }
       for (std::size_t j = 0; j < model.frames; ++j) {
-        Cholesky<S, N> factor;
-        if (const Status s = factor.compute(c.in_frame[j].covariance); !is_ok(s)) return s;
-        precisions[j] = rotate_to_world(frames[j], factor.inverse());
+        Mat<S, N, N> precision;
+        if (const Status s = invert_positive_definite<S, N>(c.in_frame[j].covariance, precision);
+            !is_ok(s)) {
+          return s;
+        }
+        precisions[j] = rotate_to_world(frames[j], precision);
         weights[j] = model.frame[j].weight;
       }
       ProductOfExperts<S, N, P> product;
@@ -133,8 +136,8 @@ class PhaseReference {
 
   // Q at those weights.
   [[nodiscard]] Status precision(const PhaseWeights<S, K>& w, Mat<S, N, N>& out) const {
-    Mat<S, N, N> covariance = Mat<S, N, N>::Zero();
-    for (std::size_t k = 0; k < components_; ++k)
+    Mat<S, N, N> covariance = w.h[0] * component_[0].covariance;  // bound: one component at least
+    for (std::size_t k = 1; k < components_; ++k)
       covariance += w.h[k] * component_[k].covariance;
     symmetrize(covariance);
     return bounded_symmetric_precision<S, N>(covariance, min_precision_, max_precision_, out);

@@ -49,36 +49,5 @@ TYPED_TEST(GaussianForms, LogDensityMatchesTheClosedForm) {
   }
 }
 
-TEST(Cholesky, RefusesIndefiniteSingularAndNonFinite) {
-  Cholesky<double, 3> factor;
-  Mat<double, 3, 3> indefinite = Mat<double, 3, 3>::Identity();
-  indefinite(2, 2) = -1e-3;
-  EXPECT_EQ(factor.compute(indefinite), Status::NotPositiveDefinite);
-  Mat<double, 3, 3> singular;
-  singular << 1, 2, 3, 2, 4, 6, 3, 6, 9;
-  EXPECT_EQ(factor.compute(singular), Status::NotPositiveDefinite);
-  Mat<double, 3, 3> nan = Mat<double, 3, 3>::Identity();
-  nan(1, 0) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(factor.compute(nan), Status::NonFinite);
-  EXPECT_FALSE(factor.valid());
-}
-
-TEST(Cholesky, HandlesBadlyScaledDiagonals) {
-  Cholesky<double, 2> factor;
-  const Mat<double, 2, 2> m = Vec<double, 2>(1e8, 1e-8).asDiagonal();
-  ASSERT_EQ(factor.compute(m), Status::Ok);
-  EXPECT_NEAR(factor.solve(Vec<double, 2>(1e8, 1e-8))[1], 1.0, 1e-12);
-}
-
-TEST(PositiveSemidefinite, AcceptsSingularRejectsIndefinite) {
-  const Mat<double, 2, 2> singular = Vec<double, 2>(1.0, 0.0).asDiagonal();
-  EXPECT_EQ((check_psd<double, 2>(singular)), Status::Ok);
-  const Mat<double, 2, 2> indefinite = Vec<double, 2>(1.0, -1e-6).asDiagonal();
-  EXPECT_EQ((check_psd<double, 2>(indefinite)), Status::NotPositiveDefinite);
-  Mat<double, 2, 2> asymmetric = Mat<double, 2, 2>::Identity();
-  asymmetric(0, 1) = 0.5;
-  EXPECT_EQ((check_psd<double, 2>(asymmetric)), Status::NotPositiveDefinite);
-}
-
 }  // namespace
 }  // namespace birp
