@@ -21,19 +21,20 @@ namespace birp {
 // on A, B, Q_t, R only) and is cached while the precisions do not change; update_targets() is the
 // linear part (p_t, k_t: matrix-vector products only), re-run for every new target sequence.
 
-// H_t = R + B^T P_{t+1} B = L L^T enters the linear pass as L^-1: k_t = L^-T L^-1 B^T p by two
-// small products, not a chain of substitutions (the pass runs every control cycle on the robot).
+// H_t = R + B^T P_{t+1} B enters the linear pass inverted: k_t = H_t^-1 B^T p by one small
+// product, not a chain of substitutions (the pass runs every control cycle on the robot).
 template <typename S, int Nx, int Nu>
 struct TrackerStep {
-  Mat<S, Nu, Nx> feedback = Mat<S, Nu, Nx>::Zero();      // K_t
-  Mat<S, Nu, Nu> hessian_root = Mat<S, Nu, Nu>::Zero();  // L^-1
-  Vec<S, Nu> feedforward = Vec<S, Nu>::Zero();           // k_t
+  Mat<S, Nu, Nx> feedback = Mat<S, Nu, Nx>::Zero();         // K_t
+  Mat<S, Nu, Nu> hessian_inverse = Mat<S, Nu, Nu>::Zero();  // H_t^-1
+  Vec<S, Nu> feedforward = Vec<S, Nu>::Zero();              // k_t
 };
 
 // One step of the quadratic part's backward recursion: from the value matrix P = P_{t+1}, the
-// step's gains and, in place, P = P_t for the step's Q_t. With H = R + B^T P B = L L^T and
-// G = B^T P A: K = H^-1 G and P_t = Q_t + A^T P A - W^T W, W = L^-1 G (the Schur complement;
-// the Joseph form would cost two dense Nx^3 products more and A, B here apply in O(Nx^2)).
+// step's gains and, in place, P = P_t for the step's Q_t. With H = R + B^T P B and G = B^T P A:
+// K = H^-1 G and P_t = Q_t + A^T P A - G^T K (the Schur complement; the Joseph form would cost
+// two dense Nx^3 products more and A, B here apply in O(Nx^2)). H is inverted by the sweep, not
+// factorised: the step is a serial chain, and square roots and substitutions lengthen it.
 // P must be symmetric (a symmetrised precision, or the previous step's P). Inputs are not
 // validated here (factorize_tracking does that); a non-positive-definite H or a non-finite P is
 // still reported. Lets a caller spread a factorisation over control cycles.
@@ -44,13 +45,15 @@ template <typename S, int Nx, int Nu>
   assert(matches_integrators(system));
   const Mat<S, Nx, Nx> pa = transition_transpose_times(system, P).transpose();  // P symmetric
   const Mat<S, Nx, Nu> pb = input_transpose_times(system, P).transpose();
-  Cholesky<S, Nu> hessian;
-  if (const Status s = hessian.compute(R + input_transpose_times(system, pb)); !is_ok(s)) return s;
-  const Mat<S, Nu, Nx> w = hessian.solve_lower(input_transpose_times(system, pa));
-  step.feedback = hessian.solve_upper(w);
-  step.hessian_root = hessian.lower_inverse();
+  if (const Status s = invert_positive_definite<S, Nu>(R + input_transpose_times(system, pb),
+                                                       step.hessian_inverse);
+      !is_ok(s)) {
+    return s;
+  }
+  const Mat<S, Nu, Nx> g = input_transpose_times(system, pa);
+  step.feedback.noalias() = step.hessian_inverse * g;
   P = Q + transition_transpose_times(system, pa);
-  P.noalias() -= w.transpose() * w;
+  P.noalias() -= g.transpose() * step.feedback;
   symmetrize(P);
   return P.allFinite() ? Status::Ok : Status::NonFinite;
 }
@@ -116,15 +119,19 @@ template <typename S, int Nx, int Nu>
   }
   // Dense matrix-vector products here: at the robot's sizes they unroll into registers, where
   // the blocks' temporaries stall this serial recursion (and at 28 states they are still a
-  // small part of a step).
+  // small part of a step). Their left operands are column-major copies of the transposes, so
+  // that each product is a sum of scaled columns: a transposed operand would make it dot
+  // products, whose horizontal additions lengthen the recursion's chain (by 13 % a cycle).
+  const Mat<S, Nx, Nx> at = system.A.transpose();
+  const Mat<S, Nu, Nx> bt = system.B.transpose();
   Vec<S, Nx> p = q.back();
   for (std::size_t i = steps.size(); i-- > 0;) {
-    const Vec<S, Nu> bt_p = system.B.transpose() * p;
-    const Vec<S, Nu> whitened = steps[i].hessian_root * bt_p;
-    steps[i].feedforward.noalias() = steps[i].hessian_root.transpose() * whitened;
+    const Mat<S, Nx, Nu> kt = steps[i].feedback.transpose();
+    const Vec<S, Nu> bt_p = bt * p;
+    steps[i].feedforward.noalias() = steps[i].hessian_inverse * bt_p;
     Vec<S, Nx> next = q[i];
-    next.noalias() += system.A.transpose() * p;
-    next.noalias() -= steps[i].feedback.transpose() * bt_p;
+    next.noalias() += at * p;
+    next.noalias() -= kt * bt_p;
     p = next;
   }
   return Status::Ok;
