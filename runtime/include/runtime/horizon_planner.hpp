@@ -66,7 +66,9 @@ class HorizonPlanner {
   [[nodiscard]] Status prime(S time) {
     if (!ready_) return Status::InvalidArgument;
     if (!std::isfinite(time)) return Status::NonFinite;
-    return factorize_window(grid_index(time));
+    if (const Status s = factorize_window(grid_index(time)); !is_ok(s)) return s;
+    begin_preparation();
+    return Status::Ok;
   }
 
   // Plans from state x at `time` (s on the reference's clock) with the relative frame at
@@ -85,11 +87,15 @@ class HorizonPlanner {
       if (prepared) {
         active_ = 1 - active_;
         window_first_ = first;
-        begin_preparation();
       } else if (const Status s = factorize_window(first); !is_ok(s)) {
         return s;
       }
       refreshed = true;
+      if (force_refactorize) {
+        cancel_preparation();  // a window factorised every cycle has no next one to prepare
+      } else {
+        begin_preparation();
+      }
     }
     if (const Status s = advance_preparation(slice_); !is_ok(s)) return s;
     for (std::size_t i = 0; i < horizon_; ++i) {
@@ -184,15 +190,13 @@ class HorizonPlanner {
       }
     }
     window_first_ = first;
-    begin_preparation();
     return Status::Ok;
   }
 
   // Starts factorising the window after the active one into the other buffer (nothing to
   // prepare for a motion, whose window never changes, or at the end of the grid).
   void begin_preparation() {
-    preparing_ = -1;
-    next_step_ = -1;
+    cancel_preparation();
     if (!motion_.empty() || window_first_ >= last_index_) return;
     const long first = window_first_ + 1;
     const long last = first + static_cast<long>(horizon_) - 1;
@@ -202,6 +206,11 @@ class HorizonPlanner {
     next_step_ = static_cast<long>(horizon_) - 2;
   }
 
+  void cancel_preparation() {
+    preparing_ = -1;
+    next_step_ = -1;
+  }
+
   [[nodiscard]] Status advance_preparation(std::size_t count) {
     auto& steps = steps_[static_cast<std::size_t>(1 - active_)];
     for (std::size_t c = 0; c < count && next_step_ >= 0; ++c, --next_step_) {
@@ -209,8 +218,7 @@ class HorizonPlanner {
               riccati_step<S, Nx, D>(system_, control_cost_, precision_at(preparing_ + next_step_),
                                      value_, steps[static_cast<std::size_t>(next_step_)]);
           !is_ok(s)) {
-        preparing_ = -1;
-        next_step_ = -1;
+        cancel_preparation();
         return s;
       }
     }

@@ -36,41 +36,60 @@ struct PlannerSetup {
   }
 };
 
+// Runs a planner through the task, every `stride`-th cycle, refactorising where force(cycle)
+// says, against a planner that factorises the window from scratch in that cycle: the controls
+// and references must agree. Returns the windows swapped in by cycles that were not forced.
+template <typename Force>
+int expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon, const State& relative,
+                          int stride, Force force) {
+  auto running = std::make_unique<Planner>();
+  auto fresh = std::make_unique<Planner>();
+  EXPECT_EQ(setup.bind(*running, horizon), Status::Ok);
+  EXPECT_EQ(setup.bind(*fresh, horizon), Status::Ok);
+  EXPECT_EQ(running->prime(0.0), Status::Ok);
+  State x = State::Zero();
+  x.head<3>() = Vec<double, 3>(0.8, 0.3, 1.1);
+  int swaps = 0;
+  const int cycles = static_cast<int>(setup.model->timing.duration / 0.001);
+  for (int i = 0; i < cycles; i += stride) {
+    const double t = 0.001 * i;
+    Vec<double, 3> a;
+    Vec<double, 3> b;
+    State reference_a;
+    State reference_b;
+    bool refreshed = false;
+    bool unused = false;
+    EXPECT_EQ(running->plan(t, x, relative, a, reference_a, refreshed, force(i)), Status::Ok);
+    EXPECT_EQ(fresh->prime(t), Status::Ok);
+    EXPECT_EQ(fresh->plan(t, x, relative, b, reference_b, unused), Status::Ok);
+    EXPECT_LT((a - b).norm(), 1e-9 * (1 + b.norm())) << "t " << t;
+    EXPECT_EQ(reference_a, reference_b);
+    swaps += refreshed && !force(i) ? 1 : 0;
+    x.head<3>() += 0.007 * x.tail<3>();
+  }
+  return swaps;
+}
+
 // The background factorisation, sliced over the cycles of each grid step and swapped in when
 // the phase gets there, gives exactly the controls of a planner that factorises the window
 // from scratch in that cycle.
 TEST(HorizonPlanner, BackgroundFactorisationEqualsFactorisingFromScratch) {
   const PlannerSetup setup;
+  const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.0, -0.02).finished();
   for (const std::size_t horizon : {2U, 25U, 100U}) {
     SCOPED_TRACE(horizon);
-    auto running = std::make_unique<Planner>();
-    auto fresh = std::make_unique<Planner>();
-    ASSERT_EQ(setup.bind(*running, horizon), Status::Ok);
-    ASSERT_EQ(setup.bind(*fresh, horizon), Status::Ok);
-    ASSERT_EQ(running->prime(0.0), Status::Ok);
-    State x = State::Zero();
-    x.head<3>() = Vec<double, 3>(0.8, 0.3, 1.1);
-    const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.0, -0.02).finished();
-    int swaps = 0;
-    const int cycles = static_cast<int>(setup.model->timing.duration / 0.001);
-    for (int i = 0; i < cycles; i += 7) {  // every 7th cycle of the task
-      const double t = 0.001 * i;
-      Vec<double, 3> a;
-      Vec<double, 3> b;
-      State reference_a;
-      State reference_b;
-      bool refreshed = false;
-      bool unused = false;
-      ASSERT_EQ(running->plan(t, x, relative, a, reference_a, refreshed), Status::Ok);
-      ASSERT_EQ(fresh->prime(t), Status::Ok);
-      ASSERT_EQ(fresh->plan(t, x, relative, b, reference_b, unused), Status::Ok);
-      EXPECT_LT((a - b).norm(), 1e-9 * (1 + b.norm())) << "t " << t;
-      EXPECT_EQ(reference_a, reference_b);
-      swaps += refreshed ? 1 : 0;
-      x.head<3>() += 0.007 * x.tail<3>();
-    }
-    EXPECT_GT(swaps, 10);
+    EXPECT_GT(expect_equal_to_fresh(setup, horizon, relative, 7, [](int) { return false; }), 10);
   }
+}
+
+// Cycles that refactorise the whole window (and so prepare nothing in the background) mixed with
+// cached ones, in blocks of a few grid steps: the cached cycles are still exact, and get back to
+// swapping in prepared windows.
+TEST(HorizonPlanner, RefactorisingCyclesLeaveNoStalePreparation) {
+  const PlannerSetup setup;
+  EXPECT_GT(expect_equal_to_fresh(setup, 50, State::Zero(), 1,
+                                  [](int cycle) { return (cycle / 130) % 2 == 1; }),
+            10);
 }
 
 // Run cycle by cycle through a whole task, the sliced background work is always ready when the
