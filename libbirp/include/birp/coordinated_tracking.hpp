@@ -23,6 +23,22 @@ template <typename S, int N>
   return stacked_information.allFinite() ? Status::Ok : Status::NonFinite;
 }
 
+// Q_X alone (the quadratic part, which does not depend on the means).
+template <typename S, int N>
+[[nodiscard]] Status coordinated_tracking_precision(const Mat<S, N, N>& q_left,
+                                                    const Mat<S, N, N>& q_right,
+                                                    const Mat<S, N, N>& q_relative, S sigma_ctrl,
+                                                    Mat<S, 2 * N, 2 * N>& stacked_precision) {
+  if (!std::isfinite(sigma_ctrl)) return Status::NonFinite;
+  if (sigma_ctrl < S(0)) return Status::InvalidArgument;
+  const Mat<S, N, N> coupling = sigma_ctrl * q_relative;
+  stacked_precision.template topLeftCorner<N, N>() = q_left + coupling;
+  stacked_precision.template bottomRightCorner<N, N>() = q_right + coupling;
+  stacked_precision.template topRightCorner<N, N>() = -coupling;
+  stacked_precision.template bottomLeftCorner<N, N>() = -coupling;
+  return stacked_precision.allFinite() ? Status::Ok : Status::NonFinite;
+}
+
 // Q_X and q_X together.
 template <typename S, int N>
 [[nodiscard]] Status coordinated_tracking_target(
@@ -34,12 +50,8 @@ template <typename S, int N>
       !is_ok(s)) {
     return s;
   }
-  const Mat<S, N, N> coupling = sigma_ctrl * q_relative;
-  stacked_precision.template topLeftCorner<N, N>() = q_left + coupling;
-  stacked_precision.template bottomRightCorner<N, N>() = q_right + coupling;
-  stacked_precision.template topRightCorner<N, N>() = -coupling;
-  stacked_precision.template bottomLeftCorner<N, N>() = -coupling;
-  return stacked_precision.allFinite() ? Status::Ok : Status::NonFinite;
+  return coordinated_tracking_precision<S, N>(q_left, q_right, q_relative, sigma_ctrl,
+                                              stacked_precision);
 }
 
 }  // namespace birp

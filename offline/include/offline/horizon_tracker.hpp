@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include <birp/linear_quadratic_tracker.hpp>
@@ -13,16 +14,13 @@ class HorizonTracker {
  public:
   using State = Vec<double, Nx>;
 
+  // The quadratic part for stored precisions, each checked PSD (factorize_tracking).
   [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
                                  const Mat<double, Nu, Nu>& R,
                                  const std::vector<Mat<double, Nx, Nx>>& Q) {
-    forget();  // not factorized() on a refusal: nothing half-made is solved on
-    for (const auto& q : Q) {
-      if (const Status s = check_psd<double, Nx>(q); !is_ok(s)) return s;
-    }
-    return factorize(system, R, Q.size(), [&Q](std::size_t t, Mat<double, Nx, Nx>& out) {
-      out = Q[t];
-      return Status::Ok;
+    return store(system, Q.size(), [&] {
+      return factorize_tracking<double, Nx, Nu>(system, R, std::span<const Mat<double, Nx, Nx>>(Q),
+                                                steps_);
     });
   }
 
@@ -32,12 +30,9 @@ class HorizonTracker {
   [[nodiscard]] Status factorize(const LinearSystem<double, Nx, Nu>& system,
                                  const Mat<double, Nu, Nu>& R, std::size_t T,
                                  PrecisionAt&& precision_at) {
-    if (T < 2) return Status::InvalidArgument;
-    system_ = system;
-    steps_.assign(T - 1, TrackerStep<double, Nx, Nu>{});
-    const Status status = factorize_tracking<double, Nx, Nu>(system, R, precision_at, steps_);
-    if (!is_ok(status)) steps_.clear();  // not factorized(): nothing half-made is solved on
-    return status;
+    return store(system, T, [&] {
+      return factorize_tracking<double, Nx, Nu>(system, R, precision_at, steps_);
+    });
   }
 
   [[nodiscard]] bool factorized() const { return !steps_.empty(); }
@@ -52,6 +47,20 @@ class HorizonTracker {
   }
 
  private:
+  // Sizes the steps for T states and runs factorize() into them; on a refusal the tracker is
+  // not factorized(): nothing half-made is solved on.
+  template <typename Factorize>
+  [[nodiscard]] Status store(const LinearSystem<double, Nx, Nu>& system, std::size_t T,
+                             Factorize&& factorize) {
+    forget();
+    if (T < 2) return Status::InvalidArgument;
+    system_ = system;
+    steps_.assign(T - 1, TrackerStep<double, Nx, Nu>{});
+    const Status status = factorize();
+    if (!is_ok(status)) forget();
+    return status;
+  }
+
   LinearSystem<double, Nx, Nu> system_;
   std::vector<TrackerStep<double, Nx, Nu>> steps_;
 };

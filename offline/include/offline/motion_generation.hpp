@@ -196,12 +196,9 @@ class Generator {
         model_->tracking.control_cost * Mat<double, 2 * D, 2 * D>::Identity();
     return tracker.factorize(stack_systems(system_, system_), stacked_r, relative_.steps(),
                              [&](std::size_t t, Mat<double, 2 * N, 2 * N>& q) {
-                               Stacked unused;
-                               return coordinated_tracking_target<double, N>(
-                                   targets[0]->precisions()[t], State::Zero(),
-                                   targets[1]->precisions()[t], State::Zero(),
-                                   relative_.precisions()[t], State::Zero(),
-                                   model_->tracking.sigma_ctrl, q, unused);
+                               return coordinated_tracking_precision<double, N>(
+                                   targets[0]->precisions()[t], targets[1]->precisions()[t],
+                                   relative_.precisions()[t], model_->tracking.sigma_ctrl, q);
                              });
   }
 
