@@ -3,6 +3,7 @@
 # bench.<program> (label bench), so that a benchmark that no longer runs, reports an error, or
 # allocates where it counts allocations fails a test instead of waiting for the next measurement.
 find_package(benchmark REQUIRED)
+add_custom_target(birp_benchmarks)  # all of them, for a build preset's target list
 
 # birp_benchmark(name [SMOKE_FILTER regex] sources...): SMOKE_FILTER selects what the test runs
 # (Google Benchmark's --benchmark_filter; a leading - leaves out what matches).
@@ -11,6 +12,7 @@ function(birp_benchmark name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE birp::birp birp_test_support benchmark::benchmark_main
                                         birp_warnings)
+  add_dependencies(birp_benchmarks ${name})
   if(NOT arg_SMOKE_FILTER)
     set(arg_SMOKE_FILTER ".")
   endif()

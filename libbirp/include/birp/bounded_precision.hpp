@@ -15,7 +15,7 @@ namespace birp {
 //
 // bounded_symmetric_precision is the computation alone, for a caller that has made Sigma
 // symmetric itself and checked the bounds once (a phase reference, every step); a
-// non-finite or non-positive-definite Sigma is still reported by the factorisation.
+// non-finite or non-positive-definite Sigma is still reported by the inversion.
 template <typename S, int N>
 [[nodiscard]] Status bounded_symmetric_precision(const Mat<S, N, N>& covariance, S min_precision,
                                                  S max_precision, Mat<S, N, N>& out) {

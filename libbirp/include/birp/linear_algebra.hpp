@@ -151,7 +151,8 @@ class Cholesky {
 // beats factor-then-invert: one division per pivot and no square root, and each pivot's work is
 // one rank-one update of a matrix held in registers, so the chain of dependent operations is N
 // divisions long, not N square roots and two triangular sweeps (a tracking precision, once per
-// horizon step on the robot: 2.5x faster at 6 x 6). Fails like Cholesky::compute.
+// horizon step on the robot: 2.5x faster at 6 x 6). M must be symmetric: both triangles are
+// read. Fails like Cholesky::compute, and on an inverse too large to represent.
 template <typename S, int N>
 [[nodiscard]] Status invert_positive_definite(const Mat<S, N, N>& m, Mat<S, N, N>& out) {
   if (!m.allFinite()) return Status::NonFinite;
@@ -171,7 +172,7 @@ template <typename S, int N>
   }
   out = -swept;
   symmetrize(out);
-  return Status::Ok;
+  return out.allFinite() ? Status::Ok : Status::NonFinite;
 }
 
 // Symmetric positive semidefinite to round-off (a precision may be singular, e.g. a velocity

@@ -75,6 +75,7 @@ template <typename S, int Nx, int Nu, PrecisionSource<S, Nx> PrecisionAt>
   if (steps.empty()) return Status::InvalidArgument;
   if (!system.A.allFinite() || !system.B.allFinite()) return Status::NonFinite;
   if (!matches_integrators(system)) return Status::InvalidArgument;
+  if (!is_symmetric<S, Nu>(R)) return Status::NotPositiveDefinite;  // H is inverted whole
   Cholesky<S, Nu> r_factor;
   if (const Status s = r_factor.compute(R); !is_ok(s)) return s;
   Mat<S, Nx, Nx> Q;

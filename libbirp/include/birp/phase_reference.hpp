@@ -136,6 +136,7 @@ class PhaseReference {
 
   // Q at those weights.
   [[nodiscard]] Status precision(const PhaseWeights<S, K>& w, Mat<S, N, N>& out) const {
+    if (!bound_) return Status::InvalidArgument;
     Mat<S, N, N> covariance = w.h[0] * component_[0].covariance;  // bound: one component at least
     for (std::size_t k = 1; k < components_; ++k)
       covariance += w.h[k] * component_[k].covariance;

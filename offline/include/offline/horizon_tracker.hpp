@@ -47,16 +47,16 @@ class HorizonTracker {
   }
 
  private:
-  // Sizes the steps for T states and runs factorize() into them; on a refusal the tracker is
-  // not factorized(): nothing half-made is solved on.
-  template <typename Factorize>
+  // Sizes the steps for T states and runs the factorisation into them; on a refusal the tracker
+  // is not factorized(): nothing half-made is solved on.
+  template <typename Factorisation>
   [[nodiscard]] Status store(const LinearSystem<double, Nx, Nu>& system, std::size_t T,
-                             Factorize&& factorize) {
+                             Factorisation&& factorisation) {
     forget();
     if (T < 2) return Status::InvalidArgument;
     system_ = system;
     steps_.assign(T - 1, TrackerStep<double, Nx, Nu>{});
-    const Status status = factorize();
+    const Status status = factorisation();
     if (!is_ok(status)) forget();
     return status;
   }

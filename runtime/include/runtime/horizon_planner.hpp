@@ -91,12 +91,11 @@ class HorizonPlanner {
         return s;
       }
       refreshed = true;
-      if (force_refactorize) {
-        cancel_preparation();  // a window factorised every cycle has no next one to prepare
-      } else {
-        begin_preparation();
-      }
+      cancel_preparation();  // used, or for another window
     }
+    // A window factorised every cycle has no next one to prepare; otherwise prepare the next
+    // window if nothing is (after a refresh, or after cycles that refactorised everything).
+    if (!force_refactorize && preparing_ < 0) begin_preparation();
     if (const Status s = advance_preparation(slice_); !is_ok(s)) return s;
     for (std::size_t i = 0; i < horizon_; ++i) {
       const S t = time + static_cast<S>(i) * step_;
@@ -128,7 +127,7 @@ class HorizonPlanner {
                                std::size_t horizon, S control_period) {
     ready_ = false;
     window_first_ = -1;
-    preparing_ = -1;
+    cancel_preparation();
     if (horizon < 2 || horizon > kSlots<N>) return Status::CapacityExceeded;
     if (!(control_cost > S(0)) || !(duration > S(0)) || !(control_period > S(0)) || samples < 2) {
       return Status::InvalidArgument;

@@ -52,6 +52,12 @@ TEST(PositiveDefiniteInverse, RefusesIndefiniteSingularAndNonFinite) {
   Mat<double, 3, 3> nan = Mat<double, 3, 3>::Identity();
   nan(1, 0) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ((invert_positive_definite<double, 3>(nan, out)), Status::NonFinite);
+  // Pivots whose inverses overflow: refused (the infinities turn the next pivots into NaN).
+  const Mat<double, 3, 3> tiny = 1e-310 * Mat<double, 3, 3>::Identity();
+  EXPECT_NE((invert_positive_definite<double, 3>(tiny, out)), Status::Ok);
+  const Mat<double, 1, 1> one_tiny = Mat<double, 1, 1>::Constant(1e-310);
+  Mat<double, 1, 1> one_out;
+  EXPECT_EQ((invert_positive_definite<double, 1>(one_tiny, one_out)), Status::NonFinite);
 }
 
 TEST(Cholesky, RefusesIndefiniteSingularAndNonFinite) {

@@ -330,6 +330,10 @@ TEST(LinearQuadraticTrackerBadInput, BadPrecisionsTargetsAndStates) {
   EXPECT_EQ((factorize_tracking<double, 4, 2>(problem.system, Mat<double, 2, 2>::Zero(), problem.Q,
                                               steps)),
             Status::NotPositiveDefinite);
+  Mat<double, 2, 2> asymmetric_r = problem.R;
+  asymmetric_r(0, 1) += 0.5;  // H is inverted whole: both triangles count
+  EXPECT_EQ((factorize_tracking<double, 4, 2>(problem.system, asymmetric_r, problem.Q, steps)),
+            Status::NotPositiveDefinite);
   EXPECT_EQ((factorize_tracking<double, 4, 2>(problem.system, problem.R,
                                               std::span(problem.Q).first(5), steps)),
             Status::InvalidArgument);

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <memory>
 #include <runtime/horizon_planner.hpp>
 
@@ -36,20 +37,30 @@ struct PlannerSetup {
   }
 };
 
+// What a run of a planner did: windows refreshed (swapped in or factorised whole), cycles
+// forced to refactorise, and whole factorisations (prime() included).
+struct PlannerRun {
+  int refreshes = 0;
+  int forced = 0;
+  std::size_t whole = 0;
+};
+
 // Runs a planner through the task, every `stride`-th cycle, refactorising where force(cycle)
 // says, against a planner that factorises the window from scratch in that cycle: the controls
-// and references must agree. Returns the windows swapped in by cycles that were not forced.
+// and references must agree.
 template <typename Force>
-int expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon, const State& relative,
-                          int stride, Force force) {
+PlannerRun expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon,
+                                 const State& relative, int stride, Force force) {
   auto running = std::make_unique<Planner>();
   auto fresh = std::make_unique<Planner>();
-  EXPECT_EQ(setup.bind(*running, horizon), Status::Ok);
-  EXPECT_EQ(setup.bind(*fresh, horizon), Status::Ok);
-  EXPECT_EQ(running->prime(0.0), Status::Ok);
+  if (!is_ok(setup.bind(*running, horizon)) || !is_ok(setup.bind(*fresh, horizon)) ||
+      !is_ok(running->prime(0.0))) {
+    ADD_FAILURE() << "bind or prime failed";
+    return {};
+  }
   State x = State::Zero();
   x.head<3>() = Vec<double, 3>(0.8, 0.3, 1.1);
-  int swaps = 0;
+  PlannerRun run;
   const int cycles = static_cast<int>(setup.model->timing.duration / 0.001);
   for (int i = 0; i < cycles; i += stride) {
     const double t = 0.001 * i;
@@ -64,10 +75,12 @@ int expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon, const 
     EXPECT_EQ(fresh->plan(t, x, relative, b, reference_b, unused), Status::Ok);
     EXPECT_LT((a - b).norm(), 1e-9 * (1 + b.norm())) << "t " << t;
     EXPECT_EQ(reference_a, reference_b);
-    swaps += refreshed && !force(i) ? 1 : 0;
+    run.refreshes += refreshed ? 1 : 0;
+    run.forced += force(i) ? 1 : 0;
     x.head<3>() += 0.007 * x.tail<3>();
   }
-  return swaps;
+  run.whole = running->whole_factorizations();
+  return run;
 }
 
 // The background factorisation, sliced over the cycles of each grid step and swapped in when
@@ -78,18 +91,26 @@ TEST(HorizonPlanner, BackgroundFactorisationEqualsFactorisingFromScratch) {
   const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.0, -0.02).finished();
   for (const std::size_t horizon : {2U, 25U, 100U}) {
     SCOPED_TRACE(horizon);
-    EXPECT_GT(expect_equal_to_fresh(setup, horizon, relative, 7, [](int) { return false; }), 10);
+    EXPECT_GT(
+        expect_equal_to_fresh(setup, horizon, relative, 7, [](int) { return false; }).refreshes,
+        10);
   }
 }
 
-// Cycles that refactorise the whole window (and so prepare nothing in the background) mixed with
-// cached ones, in blocks of a few grid steps: the cached cycles are still exact, and get back to
-// swapping in prepared windows.
-TEST(HorizonPlanner, RefactorisingCyclesLeaveNoStalePreparation) {
+// Cycles that refactorise the whole window (and so prepare nothing in the background) mixed
+// with cached ones, in blocks of four grid steps that start just after a grid crossing: the
+// cached cycles are still exact, and they factorise nothing whole: the first of them starts
+// preparing the next window, which is ready when the phase gets there.
+TEST(HorizonPlanner, CachedCyclesAfterRefactorisingOnesPrepareAgain) {
   const PlannerSetup setup;
-  EXPECT_GT(expect_equal_to_fresh(setup, 50, State::Zero(), 1,
-                                  [](int cycle) { return (cycle / 130) % 2 == 1; }),
-            10);
+  const int per_step = static_cast<int>(std::lround(setup.model->timing.time_step / 0.001));
+  const int block = 4 * per_step;
+  const PlannerRun run = expect_equal_to_fresh(setup, 50, State::Zero(), 1, [block](int cycle) {
+    return cycle >= 3 && ((cycle - 3) / block) % 2 == 1;
+  });
+  EXPECT_GT(run.forced, 0);
+  EXPECT_GT(run.refreshes - run.forced, 10);                        // swaps of prepared windows
+  EXPECT_EQ(run.whole, 1U + static_cast<std::size_t>(run.forced));  // prime() and forced cycles
 }
 
 // Run cycle by cycle through a whole task, the sliced background work is always ready when the
