@@ -59,7 +59,7 @@ class PyController {
  public:
   PyController(const ModelHandle& model, const py::object& task, const std::string& mode,
                const std::string& follower, std::size_t horizon, double control_period,
-               bool use_relative_frame, bool refactorize_every_cycle, double stale_timeout,
+               const std::string& coordination, bool refactorize_every_cycle, double stale_timeout,
                double max_leader_speed, const std::string& mount,
                const std::array<double, 3>& torso, const std::string& tool)
       : controller_(std::make_unique<CuriController>()) {
@@ -75,7 +75,12 @@ class PyController {
     config.follower = side_named("follower", follower) == curi::Side::Left ? Arm::Left : Arm::Right;
     config.horizon = horizon;
     config.control_period = control_period;
-    config.use_relative_frame = use_relative_frame;
+    const auto online = runtime::online_coordination(coordination);
+    if (!online) {
+      throw py::value_error("coordination: '" + coordination +
+                            "' (as-fitted, relative-frames or independent)");
+    }
+    config.coordination = *online;
     config.refactorize_every_cycle = refactorize_every_cycle;
     config.stale_timeout = stale_timeout;
     config.max_leader_speed = max_leader_speed;
@@ -151,19 +156,20 @@ void bind_controller(py::module_& m) {
       "control_period defaults to the controller's 1 ms; birp-runtime's cycle is 4 ms\n"
       "(its --cycle-us 4000).")
       .def(py::init<const ModelHandle&, const py::object&, const std::string&, const std::string&,
-                    std::size_t, double, bool, bool, double, double, const std::string&,
-                    const std::array<double, 3>&, const std::string&>(),
+                    std::size_t, double, const std::string&, bool, double, double,
+                    const std::string&, const std::array<double, 3>&, const std::string&>(),
            py::arg("model"), py::arg("task"), py::kw_only(), py::arg("mode") = "leader-follower",
            py::arg("follower") = "right", py::arg("horizon") = d.horizon,
-           py::arg("control_period") = d.control_period,
-           py::arg("use_relative_frame") = d.use_relative_frame,
+           py::arg("control_period") = d.control_period, py::arg("coordination") = "as-fitted",
            py::arg("refactorize_every_cycle") = d.refactorize_every_cycle,
            py::arg("stale_timeout") = d.stale_timeout,
            py::arg("max_leader_speed") = d.max_leader_speed, py::arg("mount") = "v2",
            py::arg("torso") = std::array<double, 3>{0.0, 0.0, 0.0}, py::arg("tool") = "tcp",
            "task: a task-file dict or path; mount, torso, tool: the robot as birp.fk takes it\n"
-           "(birp-runtime's defaults). Raises birp.Error when the model or the settings are\n"
-           "refused (e.g. 'CapacityExceeded' beyond the default build).")
+           "(birp-runtime's defaults); coordination: as birp-runtime's --coordination\n"
+           "(as-fitted, relative-frames or independent). Raises birp.Error when the model or\n"
+           "the settings are refused (e.g. 'CapacityExceeded' beyond the default build, or a\n"
+           "model whose coordination the controller cannot run as fitted).")
       .def("start", &PyController::start, py::arg("left") = py::none(),
            py::arg("right") = py::none(),
            "Starts the task where the commanded arms are: their measured joints (7,).")

@@ -84,8 +84,24 @@ def test_models_and_settings_the_controller_cannot_take_are_refused(pouring):
         birp.Controller(model, task, follower="middle")
     with pytest.raises(birp.Error):
         birp.Controller(model, task, control_period=0.0)
+    with pytest.raises(ValueError, match="coordination: 'telepathy'"):
+        birp.Controller(model, task, coordination="telepathy")
     controller = birp.Controller(model, task)
     with pytest.raises(birp.Error):
         controller.start()  # the follower's joints are needed
     with pytest.raises(ValueError, match=r"right: expected shape \(7,\)"):
         controller.cycle(0.0, right=[0.0, 1.0])
+
+
+def test_a_model_whose_coordination_the_controller_cannot_run_is_refused_unless_told(pouring):
+    """The runtime runs coordination by the relative frames only: a ctrl model's follower would
+    ignore the leader, so it is refused as fitted, and runs alone when asked to."""
+    _, task, _ = pouring
+    ctrl = birp.fit(birp.synthesize("pouring"), coordination="ctrl", left_frames="start,end",
+                    right_frames="cup", components=4)
+    with pytest.raises(birp.Error, match="relative-motion cost") as error:
+        birp.Controller(ctrl, task)
+    assert error.value.status == birp.Status.InvalidArgument
+    with pytest.raises(birp.Error, match="follower's model has no relative frame"):
+        birp.Controller(ctrl, task, coordination="relative-frames")
+    assert not birp.Controller(ctrl, task, coordination="independent").started

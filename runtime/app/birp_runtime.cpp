@@ -121,6 +121,7 @@ bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
   ControllerConfig<double, curi::kArmJoints> config = curi_default_config();
   config.mode = ControlMode::LeaderFollower;
   config.follower = *o.follower;
+  config.coordination = o.coordination;
   config.control_period = 1e-9 * static_cast<double>(o.cycle_ns);
   config.horizon = o.horizon;
   config.stale_timeout = 1e-3 * o.stale_ms;
@@ -134,7 +135,11 @@ bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
   }
   const BlobReport report = controller.configure(blob, task_parameters(o), config, chains);
   if (!is_ok(report.status)) {
-    std::fprintf(stderr, "error: the model does not fit this task or configuration: %s (%s)\n",
+    std::fprintf(stderr,
+                 "error: the model (coordination %s) does not fit this task or configuration "
+                 "(leader-follower, --coordination %s): %s (%s)\n",
+                 coordination_name(*model),
+                 kOnlineCoordinationNames[static_cast<std::size_t>(o.coordination)].data(),
                  to_string(report.status), report.field);
   }
   return task_covers_model(controller, o) && is_ok(report.status);

@@ -294,6 +294,7 @@ bool parse_runtime_config(std::string_view text, const std::string& path, Runtim
   r.only(root, "",
          {"model",
           "arm",
+          "coordination",
           "follower_bus",
           "leader_bus",
           "cycle_us",
@@ -323,6 +324,16 @@ bool parse_runtime_config(std::string_view text, const std::string& path, Runtim
       o.follower = arm == "left" ? Arm::Left : Arm::Right;
     } else {
       r.fail(node->source(), "arm", "must be \"left\" or \"right\"");
+    }
+  }
+  if (const toml::node* node = r.find(root, "coordination")) {
+    const std::optional<OnlineCoordination> coordination =
+        online_coordination(node->value<std::string_view>().value_or(""));
+    if (coordination) {
+      o.coordination = *coordination;
+    } else {
+      r.fail(node->source(), "coordination",
+             "must be \"as-fitted\", \"relative-frames\" or \"independent\"");
     }
   }
   if (const toml::node* node = r.find(root, "leader_format")) {

@@ -43,6 +43,12 @@ Options:
   --check                   validate the settings, the model and the task, print the bus
                             load, and exit (0 when all is well) without opening a bus
   --arm left|right          the arm that follows (the other one leads, from the leader bus)
+  --coordination as-fitted|relative-frames|independent
+                            what the follower runs of the model's coordination: all of it
+                            (default; a model whose coordination this controller cannot run,
+                            or whose follower has no relative frame, is refused), the relative
+                            frame only (a relative-motion cost left out), or nothing (the
+                            follower on its own frames, ignoring the leader)
   --cycle-us US             control period, also the SYNC period (default 4000)
   --horizon N               receding-horizon steps (default 50, at most 100)
   --duration S              stop after S seconds of control (default: until a signal)
@@ -136,6 +142,10 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
   app.add_option("--arm")
       ->check(CLI::IsMember({"left", "right"}))
       ->each([&](const std::string& arm) { o.follower = arm == "left" ? Arm::Left : Arm::Right; });
+  app.add_option("--coordination")
+      ->check(CLI::IsMember(std::vector<std::string>(kOnlineCoordinationNames.begin(),
+                                                     kOnlineCoordinationNames.end())))
+      ->each([&](const std::string& name) { o.coordination = *online_coordination(name); });
   const std::array<std::pair<const char*, std::optional<Vec<double, 3>>*>, 4> frames{
       {{"--start-left", &o.start[index(Arm::Left)]},
        {"--start-right", &o.start[index(Arm::Right)]},

@@ -6,6 +6,7 @@
 #include <drivers/bus_load.hpp>
 #include <drivers/joint_scaling.hpp>
 #include <optional>
+#include <runtime/controller_config.hpp>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,7 @@ struct RuntimeOptions {
   std::string follower_bus;
   std::string leader_bus;
   std::optional<Arm> follower;
+  OnlineCoordination coordination = OnlineCoordination::AsFitted;
   std::array<std::optional<Vec<double, 3>>, 2> start{};  // indexed by index(Arm)
   std::array<std::optional<Vec<double, 3>>, 2> end{};
   std::vector<ObjectFrame> objects;

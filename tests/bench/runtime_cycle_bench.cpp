@@ -24,6 +24,7 @@ void RuntimeCycle(benchmark::State& state, ControlMode mode, bool full) {
   auto config = curi_default_config();
   config.mode = mode;
   config.follower = Arm::Left;
+  config.coordination = OnlineCoordination::RelativeFrames;  // no relative-motion cost
   config.horizon = static_cast<std::size_t>(state.range(0));
   config.refactorize_every_cycle = full;
   TaskParameters<double, 3> task;

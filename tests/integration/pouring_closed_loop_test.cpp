@@ -40,14 +40,15 @@ struct ClosedLoopRun {
 
 // The leader's poses arrive at 250 Hz (the bus's rate, drivers/README.md), stamped when sent;
 // the controller runs at its 1 kHz for the task and half a second more.
-ClosedLoopRun run_closed_loop(const PouringTask& pouring, bool use_relative_frame) {
+ClosedLoopRun run_closed_loop(const PouringTask& pouring,
+                              runtime::OnlineCoordination coordination) {
   auto controller = std::make_unique<CuriController>();
   runtime::CuriChains chains{};
   EXPECT_EQ(runtime::make_curi_chains({}, chains), Status::Ok);
   runtime::ControllerConfig<double, 7> config = runtime::curi_default_config();
   config.follower = Arm::Right;
   config.horizon = 100;
-  config.use_relative_frame = use_relative_frame;
+  config.coordination = coordination;
   const BlobReport report =
       controller->configure(pouring.blob, pouring.runtime_task(), config, chains);
   EXPECT_EQ(report.status, Status::Ok) << report.field;
@@ -96,8 +97,8 @@ double meet_error(const PouringTask& pouring, const ClosedLoopRun& run) {
 TEST(PouringClosedLoop, TheFollowerMeetsTheMovedLeaderOnlyWithTheRelativeFrame) {
   const PouringTask& pouring = pouring_task();
   ASSERT_LT(pouring.offset_spread, 1e-9) << "the synthetic task serves at one fixed offset";
-  const ClosedLoopRun with = run_closed_loop(pouring, true);
-  const ClosedLoopRun without = run_closed_loop(pouring, false);
+  const ClosedLoopRun with = run_closed_loop(pouring, runtime::OnlineCoordination::AsFitted);
+  const ClosedLoopRun without = run_closed_loop(pouring, runtime::OnlineCoordination::Independent);
   const double error_with = meet_error(pouring, with);
   const double error_without = meet_error(pouring, without);
   RecordProperty("meet_error_with_relative_m", std::to_string(error_with));
@@ -122,7 +123,7 @@ TEST(PouringClosedLoop, TheFollowerMeetsTheMovedLeaderOnlyWithTheRelativeFrame) 
 // on the model's phase grid) and where they end.
 TEST(PouringClosedLoop, TheRecedingHorizonFollowsTheOfflineMotion) {
   const PouringTask& pouring = pouring_task();
-  const ClosedLoopRun run = run_closed_loop(pouring, true);
+  const ClosedLoopRun run = run_closed_loop(pouring, runtime::OnlineCoordination::AsFitted);
   double largest = 0.0;
   double squares = 0.0;
   const std::size_t T = pouring.follower().size();

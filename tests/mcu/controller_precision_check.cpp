@@ -35,6 +35,7 @@ template <typename S>
   typename ImageController<S, K, P, N>::Config config = setup.config;
   config.mode = mode;
   config.follower = Arm::Left;
+  config.coordination = runtime::OnlineCoordination::RelativeFrames;  // no relative-motion cost
   if (!is_ok(controller.configure(kGoldenModelBlob, setup.task, config, setup.chains).status))
     return false;
   return is_ok(controller.start(setup.input));

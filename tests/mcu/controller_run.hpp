@@ -128,6 +128,7 @@ template <typename S, int K, int P, int N>
   typename Controller::Config config = setup.config;
   config.mode = r.mode;
   config.follower = Arm::Left;
+  config.coordination = runtime::OnlineCoordination::RelativeFrames;  // no relative-motion cost
   config.horizon = r.horizon;
   config.refactorize_every_cycle = r.refactorize_every_cycle;
   runtime::CycleInput<S, kJoints> input = setup.input;

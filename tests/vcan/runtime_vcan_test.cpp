@@ -465,7 +465,9 @@ TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZer
   EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
 }
 
-// Refused before any frame: a corrupt blob, a cycle the bus cannot carry, an FD leader on an
+// Refused before any frame: a corrupt blob, a model whose coordination the follower cannot run
+// (the golden model's right arm has no relative frame, and it has a relative-motion cost), a
+// cycle the bus cannot carry, an FD leader on an
 // interface that cannot carry FD frames (a second vcan with the classic MTU), a directory or a
 // never-ending device as the model.
 TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
@@ -492,11 +494,20 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
   };
   const std::vector<Case> cases{
       {runtime_command(corrupt, {"--start-left 0.6,0.2,1.0"}), "is not a valid model blob"},
+      {runtime_command(good,
+                       {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1"}),
+       "the model (coordination all) does not fit this task or configuration (leader-follower, "
+       "--coordination as-fitted): invalid argument (coordination: the model's relative-motion "
+       "cost"},
       {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
-                              "--cycle-us 1000"}),
+                              "--coordination relative-frames"}),
+       "(coordination: the follower's model has no relative frame"},
+      {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
+                              "--coordination independent", "--cycle-us 1000"}),
        "does not fit the bus"},
       {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
-                              "--leader-bus", classic_interface, "--leader-format fd"}),
+                              "--coordination independent", "--leader-bus", classic_interface,
+                              "--leader-format fd"}),
        "is not a CAN FD interface (MTU 16, not 72)"},
       {runtime_command(testing::output_path(""), {"--start-left 0.6,0.2,1.0"}),
        "is a directory, not a file"},

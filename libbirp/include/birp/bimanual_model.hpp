@@ -48,4 +48,28 @@ struct BimanualModel {
   [[nodiscard]] Phase& of(Arm a) { return arm[index(a)]; }
 };
 
+// Whether a phase model observes the other arm: a relative frame with a positive weight.
+template <typename S, int D, int K, int P>
+[[nodiscard]] bool uses_relative_frame(const PhaseModel<S, D, K, P>& model) {
+  for (std::size_t j = 0; j < model.frames && j < model.frame.size(); ++j) {
+    if (model.frame[j].kind == FrameKind::Relative && model.frame[j].weight > S(0)) return true;
+  }
+  return false;
+}
+
+// Whether the model's controller couples the arms by the relative-motion cost.
+template <typename S, int D, int K, int P>
+[[nodiscard]] bool uses_relative_motion(const BimanualModel<S, D, K, P>& model) {
+  return model.has_relative_model && model.tracking.sigma_ctrl > S(0);
+}
+
+// The model's coordination in birp fit's terms: repr when an arm's model has a relative frame,
+// ctrl when the relative-motion cost couples the arms, all for both, none for neither.
+template <typename S, int D, int K, int P>
+[[nodiscard]] const char* coordination_name(const BimanualModel<S, D, K, P>& model) {
+  const bool repr = uses_relative_frame(model.arm[0]) || uses_relative_frame(model.arm[1]);
+  const bool ctrl = uses_relative_motion(model);
+  return repr ? (ctrl ? "all" : "repr") : (ctrl ? "ctrl" : "none");
+}
+
 }  // namespace birp

@@ -46,7 +46,10 @@ class Controller {
     if (config.mode == ControlMode::Tracking) return {Status::InvalidArgument, 0, "mode"};
     const BlobReport report = read_model_blob<S, D, K, P>(blob, model_);
     if (!is_ok(report.status)) return report;
-    if (!config.use_relative_frame) {
+    if (const char* refusal = coordination_refusal(config); refusal != nullptr) {
+      return {Status::InvalidArgument, 0, refusal};
+    }
+    if (config.coordination == OnlineCoordination::Independent) {
       for (auto& arm : model_.arm) {
         for (std::size_t j = 0; j < arm.frames; ++j) {
           if (arm.frame[j].kind == FrameKind::Relative) arm.frame[j].weight = S(0);
@@ -133,6 +136,29 @@ class Controller {
  private:
   [[nodiscard]] static bool commands(const Config& config, Arm a) {
     return config.mode != ControlMode::LeaderFollower || a == config.follower;
+  }
+
+  // Why `config` cannot run the model's coordination (nullptr: it can). Only the relative frames
+  // run online, so AsFitted refuses a relative-motion cost; both refuse an arm that would ignore
+  // the other one where the mode is about following it.
+  [[nodiscard]] const char* coordination_refusal(const Config& config) const {
+    if (config.coordination == OnlineCoordination::Independent) return nullptr;
+    if (config.coordination == OnlineCoordination::AsFitted && uses_relative_motion(model_)) {
+      return "coordination: the model's relative-motion cost (fitted with ctrl or all) is not run "
+             "online; coordination relative-frames leaves it out, independent runs the arms "
+             "alone";
+    }
+    if (config.mode == ControlMode::LeaderFollower &&
+        !uses_relative_frame(model_.of(config.follower))) {
+      return "coordination: the follower's model has no relative frame, so it would not follow "
+             "the leader; coordination independent runs it alone";
+    }
+    if (config.mode == ControlMode::Synergistic && !uses_relative_frame(model_.of(Arm::Left)) &&
+        !uses_relative_frame(model_.of(Arm::Right))) {
+      return "coordination: neither arm's model has a relative frame, so the arms would not "
+             "coordinate; coordination independent runs them alone";
+    }
+    return nullptr;
   }
 
   [[nodiscard]] Status finish_configure(const Config& config, const Chains& chains) {

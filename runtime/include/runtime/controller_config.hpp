@@ -1,6 +1,9 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <optional>
+#include <string_view>
 
 #include <birp/bimanual_model.hpp>
 #include <birp/linear_algebra.hpp>
@@ -13,15 +16,37 @@ enum class ControlMode : std::uint8_t {
   Tracking,        // both arms track pre-generated motions (no model evaluation)
 };
 
+// How much of the model's coordination the controller runs (docs/runtime.md, "Coordination").
+// The controller runs coordination in representation only (the relative frames); a model's
+// relative-motion cost (fitted with ctrl or all) is not run online. AsFitted refuses a model or
+// mode it cannot honour; the other two say explicitly what is left out.
+enum class OnlineCoordination : std::uint8_t {
+  AsFitted,        // all the model's coordination, or configure() refuses
+  RelativeFrames,  // the relative frames only: a relative-motion model's cost is left out
+  Independent,     // none: the relative frames' experts are left out too, each arm runs alone
+};
+
+// Their names in settings (birp-runtime's --coordination, the Python module), in that order.
+inline constexpr std::array<std::string_view, 3> kOnlineCoordinationNames{
+    "as-fitted", "relative-frames", "independent"};
+
+[[nodiscard]] constexpr std::optional<OnlineCoordination> online_coordination(
+    std::string_view name) {
+  for (std::size_t i = 0; i < kOnlineCoordinationNames.size(); ++i) {
+    if (name == kOnlineCoordinationNames[i]) return static_cast<OnlineCoordination>(i);
+  }
+  return std::nullopt;
+}
+
 // Everything the controller is told besides the model and the task. Defaults are CURI's
 // (docs/runtime.md explains each).
 template <typename S, int NJ>
 struct ControllerConfig {
   ControlMode mode = ControlMode::LeaderFollower;
-  Arm follower = Arm::Right;       // LeaderFollower: the commanded arm; the other one leads
-  S control_period = S(0.001);     // s
-  std::size_t horizon = 50;        // receding-horizon steps of the model's time step
-  bool use_relative_frame = true;  // false: the relative frame's expert is left out
+  Arm follower = Arm::Right;    // LeaderFollower: the commanded arm; the other one leads
+  S control_period = S(0.001);  // s
+  std::size_t horizon = 50;     // receding-horizon steps of the model's time step
+  OnlineCoordination coordination = OnlineCoordination::AsFitted;
   // Recompute the Riccati quadratic part every cycle instead of once per phase-grid step: what a
   // model whose frames rotate every cycle needs, and the worst case a cycle budget must cover.
   bool refactorize_every_cycle = false;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "../../support/blob_edits.hpp"
 #include "controller_fixture.hpp"
 
 namespace birp::runtime {
@@ -41,6 +42,70 @@ TEST(Controller, RefusesTasksMissingAFrameTheModelNeeds) {
   f.config.mode = ControlMode::Synergistic;  // the right arm's model needs object 1
   f.task.object_count = 1;
   EXPECT_EQ(f.configure(testing::golden_blob()).status, Status::InvalidArgument);
+}
+
+// The golden model is an `all` model: its left arm has a relative frame, its right arm none, and
+// it has a relative-motion cost. The controller runs only the relative frames, so each mode and
+// coordination it cannot honour is refused, naming why.
+TEST(Controller, RefusesCoordinationItCannotRun) {
+  struct Case {
+    ControlMode mode;
+    Arm follower;
+    OnlineCoordination coordination;
+    const char* refusal;  // nullptr: accepted
+  };
+  const std::vector<Case> cases{
+      {ControlMode::LeaderFollower, Arm::Left, OnlineCoordination::AsFitted,
+       "relative-motion cost"},
+      {ControlMode::Synergistic, Arm::Left, OnlineCoordination::AsFitted, "relative-motion cost"},
+      {ControlMode::LeaderFollower, Arm::Left, OnlineCoordination::RelativeFrames, nullptr},
+      {ControlMode::LeaderFollower, Arm::Right, OnlineCoordination::RelativeFrames,
+       "the follower's model has no relative frame"},
+      {ControlMode::Synergistic, Arm::Left, OnlineCoordination::RelativeFrames, nullptr},
+      {ControlMode::LeaderFollower, Arm::Right, OnlineCoordination::Independent, nullptr},
+      {ControlMode::Synergistic, Arm::Left, OnlineCoordination::Independent, nullptr},
+  };
+  for (const Case& c : cases) {
+    CuriControllerFixture f;
+    f.config.mode = c.mode;
+    f.config.follower = c.follower;
+    f.config.coordination = c.coordination;
+    const BlobReport report = f.configure(testing::golden_blob());
+    const std::string field = report.field;
+    if (c.refusal == nullptr) {
+      EXPECT_EQ(report.status, Status::Ok) << field;
+      EXPECT_EQ(f.controller->start(f.input), Status::Ok);
+    } else {
+      EXPECT_EQ(report.status, Status::InvalidArgument);
+      EXPECT_NE(field.find(c.refusal), std::string::npos) << field;
+      EXPECT_EQ(f.controller->start(f.input), Status::InvalidArgument);
+    }
+  }
+  EXPECT_STREQ(coordination_name(CuriControllerFixture().controller->model()), "none");
+  CuriControllerFixture f;  // RelativeFrames
+  ASSERT_EQ(f.configure(testing::golden_blob()).status, Status::Ok);
+  EXPECT_STREQ(coordination_name(f.controller->model()), "all");
+}
+
+// With the left arm's relative frame turned into a second end frame no arm observes the other:
+// synergistic mode would run two independent arms, so only Independent takes it.
+TEST(Controller, RefusesSynergisticArmsThatWouldNotCoordinate) {
+  auto blob = testing::golden_blob();
+  const std::size_t left_relative =
+      blob::kHeaderSize + blob::kSectionHeaderSize + 2 * blob::kFrameRecordSize;
+  ASSERT_EQ(blob[left_relative], std::byte{3});  // the relative frame, the left arm's third
+  blob[left_relative] = std::byte{1};
+  birp::testing::fix_checksum(blob);
+  CuriControllerFixture f;
+  f.config.mode = ControlMode::Synergistic;
+  const BlobReport report = f.configure(blob);
+  EXPECT_EQ(report.status, Status::InvalidArgument);
+  EXPECT_NE(std::string(report.field).find("neither arm's model has a relative frame"),
+            std::string::npos)
+      << report.field;
+  EXPECT_STREQ(coordination_name(f.controller->model()), "ctrl");
+  f.config.coordination = OnlineCoordination::Independent;
+  EXPECT_EQ(f.configure(blob).status, Status::Ok);
 }
 
 TEST_F(ControllerTest, WaitsForTheLeaderThenTracks) {

@@ -85,6 +85,7 @@ TEST(RuntimeConfig, TheCommandLineOverridesTheFileAndPathsAreRelativeToIt) {
   const TempDir dir;
   const std::string config = write(dir, "robot.toml", R"(model = "pour.birp"
 arm = "left"
+coordination = "independent"
 follower_bus = "can0"
 leader_bus = "can1"
 horizon = 30
@@ -99,6 +100,7 @@ objects = [[0.7, 0.0, 0.9], [0.6, 0.1, 0.9, 0.0, 0.0, 0.6, 0.8]]
       ParseResult::Run);
   EXPECT_EQ(o.model, (dir / "pour.birp").string());
   EXPECT_EQ(o.follower, Arm::Left);
+  EXPECT_EQ(o.coordination, OnlineCoordination::Independent);
   EXPECT_EQ(o.follower_bus, "can0");
   EXPECT_EQ(o.leader_bus, "vcan1");  // the command line's
   EXPECT_EQ(o.horizon, 40U);         // also when given before --config
@@ -121,11 +123,17 @@ objects = [[0.7, 0.0, 0.9], [0.6, 0.1, 0.9, 0.0, 0.0, 0.6, 0.8]]
   ASSERT_EQ(parse(args, as_filed), ParseResult::Run);
   EXPECT_FALSE(as_filed.realtime);
   EXPECT_TRUE(as_filed.until_finished);
-  args.insert(args.end(), {"--realtime", "--no-until-finished"});
+  EXPECT_EQ(as_filed.coordination, OnlineCoordination::AsFitted);  // the default
+  args.insert(args.end(),
+              {"--realtime", "--no-until-finished", "--coordination", "relative-frames"});
   RuntimeOptions undone;
   ASSERT_EQ(parse(args, undone), ParseResult::Run);
   EXPECT_TRUE(undone.realtime);
   EXPECT_FALSE(undone.until_finished);
+  EXPECT_EQ(undone.coordination, OnlineCoordination::RelativeFrames);
+  args.insert(args.end(), {"--coordination", "telepathy"});
+  RuntimeOptions unknown;
+  EXPECT_EQ(parse(args, unknown), ParseResult::BadInput);
 
   RuntimeOptions without;
   ASSERT_EQ(parse({"--config", config}, without), ParseResult::Run);
@@ -240,6 +248,8 @@ TEST(RuntimeConfig, BadFilesAreRefusedNamingFileLineAndKey) {
       {"horizon = 500\n", ":1:11: horizon: 500 is outside [1, 100]"},
       {"bitrate = 5\n", ":1:11: bitrate: 5 is outside [10000, 8000000]"},
       {"arm = \"middle\"\n", ":1:7: arm: must be \"left\" or \"right\""},
+      {"coordination = 1\n",
+       ":1:16: coordination: must be \"as-fitted\", \"relative-frames\" or \"independent\""},
       {"realtime = 1\n", ":1:12: realtime: must be true or false"},
       {"horizon = \n", ":1:"},  // a syntax error, with toml++'s description
       {"[[[1]]]\n",
@@ -350,6 +360,7 @@ TEST(RuntimeOptions, TheProgramRefusesABadConfigurationBeforeTheBus) {
       write(dir, "good.toml",
             "model = \"" + std::string(BIRP_GOLDEN_DIR) +
                 "/model_v1_d3.birp\"\narm = \"left\"\n"
+                "coordination = \"relative-frames\"\n"  // it has a relative-motion cost
                 "follower_bus = \"nosuchcan0\"\nleader_bus = \"nosuchcan1\"\n"
                 "[task]\nstart_left = [0.6, 0.2, 1.0]\nend_left = [0.7, 0.1, 1.1]\n");
   EXPECT_EQ(run("--config '" + good + "' --check"), 0) << read(out);
@@ -359,6 +370,7 @@ TEST(RuntimeOptions, TheProgramRefusesABadConfigurationBeforeTheBus) {
       write(dir, "buses.toml",
             "model = \"" + std::string(BIRP_GOLDEN_DIR) +
                 "/model_v1_d3.birp\"\narm = \"left\"\n"
+                "coordination = \"relative-frames\"\n"  // it has a relative-motion cost
                 "follower_bus = \"nosuchcan0\"\nleader_bus = \"nosuchcan1\"\n");
   const std::string task =
       write(dir, "m.task.json",
