@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <span>
 
 #include <birp/bimanual_model.hpp>
@@ -10,17 +11,20 @@
 namespace birp::runtime {
 
 // One arm's receding-horizon planner: the reference over the next `horizon` steps of the
-// model's time step, and the Riccati tracking step from the current Cartesian state.
+// model's time step from now, and the Riccati tracking step from the current Cartesian state.
 //
-// The window's precisions Q_i depend only on the phase (method-notes, "The tracking
-// precision") and are taken on the model's phase grid, so the window's quadratic part (the
-// Riccati factorisation) changes only when the phase crosses a grid step — and the next window
-// is known in advance. It is therefore factorised in the background: a few Riccati steps per
-// cycle into a second buffer during the current grid step, swapped in when the phase gets there
-// (`refreshed`). Every cycle recomputes only the linear terms, from references at the exact
-// phases, with the relative frame predicted at constant velocity. The worst-case cycle is thus
-// the linear pass plus a slice, not a whole factorisation. The first window is factorised by
-// prime(), outside the cycle.
+// Every knot t_i = t + i dt of the window takes its precision and its mean at its own phase.
+// The precision Q depends only on the phase (method-notes, "The tracking precision"), so the
+// quadratic part of a window whose knots lie on the model's phase grid changes only from one
+// grid step to the next, and is known in advance. Between grid steps g and g + 1 the knots sit
+// a fraction f of a step after the grid's: a cycle blends the gains of the grid windows at g and
+// g + 1 by f (and Q at every knot alike), which is exact on the grid, continuous across it, and
+// off it agrees with the exact factorisation to first order in Q's change over a step. Grid
+// windows are factorised in the background, a few Riccati steps per cycle, the window at g + 2
+// while the phase is between g and g + 1. Every cycle recomputes only the blend and the linear
+// terms, from references at the knots' phases with the relative frame predicted at constant
+// velocity. force_refactorize instead factorises the window at the knots' own precisions (the
+// worst case). The first windows are factorised by prime(), outside the cycle.
 template <typename S, int K, int P, int N>
 class HorizonPlanner {
  public:
@@ -62,51 +66,51 @@ class HorizonPlanner {
     return prepare(time_step, duration, motion.size(), control_cost, horizon, control_period);
   }
 
-  // Factorises the window at `time` now (task start, outside the cycle).
+  // Factorises the grid windows a cycle at `time` blends now (task start, outside the cycle).
   [[nodiscard]] Status prime(S time) {
     if (!ready_) return Status::InvalidArgument;
     if (!std::isfinite(time)) return Status::NonFinite;
-    if (const Status s = factorize_window(grid_index(time)); !is_ok(s)) return s;
-    begin_preparation();
+    cancel_preparation();
+    held_.fill(-1);
+    window_first_ = -1;
+    const long first = grid_index(time);
+    if (const Status s = hold_windows(first); !is_ok(s)) return s;
+    window_first_ = first;
+    begin_preparation(first);
     return Status::Ok;
   }
 
   // Plans from state x at `time` (s on the reference's clock) with the relative frame at
   // `relative` ([x; xdot] of the other arm, ignored without a relative frame). Writes the first
-  // control (an acceleration) and the reference at `time`. force_refactorize recomputes the
-  // whole quadratic part now (what rotating frames would need; the worst case).
+  // control (an acceleration) and the reference at `time`; `refreshed` when the grid windows
+  // changed or the window was factorised whole.
   [[nodiscard]] Status plan(S time, const State& x, const State& relative, Vec<S, D>& acceleration,
                             State& reference, bool& refreshed, bool force_refactorize = false) {
     refreshed = false;
     if (!ready_) return Status::InvalidArgument;
     if (!std::isfinite(time) || !x.allFinite() || !relative.allFinite()) return Status::NonFinite;
-    const long first = motion_.empty() ? grid_index(time) : 0;
-    if (force_refactorize || window_first_ < 0 || first != window_first_) {
-      const bool prepared = !force_refactorize && window_first_ >= 0 &&
-                            first == window_first_ + 1 && preparing_ == first && next_step_ < 0;
-      if (prepared) {
-        active_ = 1 - active_;
-        window_first_ = first;
-      } else if (const Status s = factorize_window(first); !is_ok(s)) {
-        return s;
-      }
-      refreshed = true;
-      cancel_preparation();  // used, or for another window
-    }
-    // A window factorised every cycle has no next one to prepare; otherwise prepare the next
-    // window if nothing is (after a refresh, or after cycles that refactorised everything).
-    if (!force_refactorize && preparing_ < 0) begin_preparation();
-    if (const Status s = advance_preparation(slice_); !is_ok(s)) return s;
     for (std::size_t i = 0; i < horizon_; ++i) {
-      const S t = time + static_cast<S>(i) * step_;
+      const S ahead = static_cast<S>(i) * step_;
       State predicted = relative;
-      predicted.template head<D>() += (static_cast<S>(i) * step_) * relative.template tail<D>();
-      State mu;
-      if (const Status s = reference_at(t, predicted, mu); !is_ok(s)) return s;
-      if (i == 0) reference = mu;
-      information_[i] = precision_at(window_first_ + static_cast<long>(i)) * mu;
+      predicted.template head<D>() += ahead * relative.template tail<D>();
+      if (const Status s = reference_at(time + ahead, predicted, mean_[i]); !is_ok(s)) return s;
     }
-    const std::span<Step> steps{steps_[static_cast<std::size_t>(active_)].data(), horizon_ - 1};
+    reference = mean_[0];
+    // The grid windows are kept current in every cycle, so that the worst case stays one
+    // factorisation when cycles stop refactorising.
+    const long first = grid_index(time);
+    if (first != window_first_) {
+      if (const Status s = hold_windows(first); !is_ok(s)) return s;
+      window_first_ = first;
+      refreshed = true;
+    }
+    begin_preparation(first);
+    if (const Status s = advance_preparation(slice_); !is_ok(s)) return s;
+    const std::span<Step> steps{window_.data(), horizon_ - 1};
+    const Status quadratic =
+        force_refactorize ? factorize_at_knots(time, steps) : blend_windows(time, first, steps);
+    if (!is_ok(quadratic)) return quadratic;
+    refreshed = refreshed || force_refactorize;
     if (const Status s = update_targets<S, Nx, D>(system_, {information_.data(), horizon_}, steps);
         !is_ok(s)) {
       return s;
@@ -119,14 +123,19 @@ class HorizonPlanner {
   [[nodiscard]] S time_step() const { return step_; }
   // Riccati steps computed per cycle in the background.
   [[nodiscard]] std::size_t slice() const { return slice_; }
-  // Windows factorised all at once (prime(), forced, or a background preparation not ready).
+  // Grid windows factorised all at once (two by prime(), or one whose background preparation
+  // was not ready); forced cycles' factorisations at the knots are not counted.
   [[nodiscard]] std::size_t whole_factorizations() const { return whole_factorizations_; }
 
  private:
+  // Grid windows live in buffer g mod 3: the two a cycle blends and the one in preparation.
+  static constexpr std::size_t kBuffers = 3;
+
   [[nodiscard]] Status prepare(S step, S duration, std::size_t samples, S control_cost,
                                std::size_t horizon, S control_period) {
     ready_ = false;
     window_first_ = -1;
+    held_.fill(-1);
     cancel_preparation();
     if (horizon < 2 || horizon > kSlots<N>) return Status::CapacityExceeded;
     if (!(control_cost > S(0)) || !(duration > S(0)) || !(control_period > S(0)) || samples < 2) {
@@ -147,14 +156,28 @@ class HorizonPlanner {
     return Status::Ok;
   }
 
+  // The grid step the phase is in (0 for a motion, whose window never changes).
   [[nodiscard]] long grid_index(S time) const {
+    if (!motion_.empty()) return 0;
     const long index = static_cast<long>(std::floor(time / step_));
     return index < 0 ? 0 : (index > last_index_ ? last_index_ : index);
   }
 
-  // Q at a grid index, stored in a ring over the active and the next window's indices.
+  // The grid window starting at grid step g (past the end, the last one: its knots all sit at
+  // the end of the phase).
+  [[nodiscard]] long window_of(long g) const {
+    if (!motion_.empty()) return 0;
+    return g > last_index_ ? last_index_ : g;
+  }
+
+  [[nodiscard]] static std::size_t buffer_of(long window) {
+    return static_cast<std::size_t>(window) % kBuffers;
+  }
+
+  // Q at a grid index, stored in a ring over the indices the blended and the prepared windows
+  // use (g to g + horizon + 1).
   [[nodiscard]] Mat<S, Nx, Nx>& precision_at(long grid) {
-    return ring_[static_cast<std::size_t>(grid) % kSlots<N + 1>];
+    return ring_[static_cast<std::size_t>(grid) % kSlots<N + 2>];
   }
 
   [[nodiscard]] Status compute_precision(long grid) {
@@ -172,36 +195,57 @@ class HorizonPlanner {
     return reference_.precision(w, out);
   }
 
-  // The window starting at grid step `first`, all at once, into the active buffer.
-  [[nodiscard]] Status factorize_window(long first) {
-    window_first_ = -1;
+  // The windows at grid steps `first` and `first + 1`, from the background preparation or, when
+  // it has not got there, factorised whole now.
+  [[nodiscard]] Status hold_windows(long first) {
+    for (const long window : {window_of(first), window_of(first + 1)}) {
+      if (held_[buffer_of(window)] == window) continue;
+      if (preparing_ == window && next_step_ < 0) {
+        held_[buffer_of(window)] = window;
+        cancel_preparation();
+        continue;
+      }
+      if (const Status s = factorize_window(window); !is_ok(s)) return s;
+    }
+    return Status::Ok;
+  }
+
+  // The grid window `window`, all at once, into its buffer.
+  [[nodiscard]] Status factorize_window(long window) {
+    const std::size_t b = buffer_of(window);
+    if (preparing_ >= 0 && buffer_of(preparing_) == b) cancel_preparation();
+    held_[b] = -1;
     ++whole_factorizations_;
     for (std::size_t i = 0; i < horizon_; ++i) {
-      if (const Status s = compute_precision(first + static_cast<long>(i)); !is_ok(s)) return s;
+      if (const Status s = compute_precision(window + static_cast<long>(i)); !is_ok(s)) return s;
     }
-    Mat<S, Nx, Nx> value = precision_at(first + static_cast<long>(horizon_) - 1);
+    Mat<S, Nx, Nx> value = precision_at(window + static_cast<long>(horizon_) - 1);
     for (std::size_t i = horizon_ - 1; i-- > 0;) {
       if (const Status s = riccati_step<S, Nx, D>(system_, control_cost_,
-                                                  precision_at(first + static_cast<long>(i)), value,
-                                                  steps_[static_cast<std::size_t>(active_)][i]);
+                                                  precision_at(window + static_cast<long>(i)),
+                                                  value, steps_[b][i]);
           !is_ok(s)) {
         return s;
       }
     }
-    window_first_ = first;
+    held_[b] = window;
     return Status::Ok;
   }
 
-  // Starts factorising the window after the active one into the other buffer (nothing to
-  // prepare for a motion, whose window never changes, or at the end of the grid).
-  void begin_preparation() {
+  // Starts factorising the window after the two blended ones, unless it is held or being
+  // prepared already (nothing to prepare for a motion, or at the end of the grid).
+  void begin_preparation(long first) {
+    const long window = window_of(first + 2);
+    if (window == window_of(first + 1) || held_[buffer_of(window)] == window ||
+        preparing_ == window) {
+      return;
+    }
     cancel_preparation();
-    if (!motion_.empty() || window_first_ >= last_index_) return;
-    const long first = window_first_ + 1;
-    const long last = first + static_cast<long>(horizon_) - 1;
-    if (!is_ok(compute_precision(last))) return;  // prepared synchronously when needed instead
+    const long last = window + static_cast<long>(horizon_) - 1;
+    if (!is_ok(compute_precision(last))) return;  // factorised whole when needed instead
+    held_[buffer_of(window)] = -1;
     value_ = precision_at(last);
-    preparing_ = first;
+    preparing_ = window;
     next_step_ = static_cast<long>(horizon_) - 2;
   }
 
@@ -211,7 +255,9 @@ class HorizonPlanner {
   }
 
   [[nodiscard]] Status advance_preparation(std::size_t count) {
-    auto& steps = steps_[static_cast<std::size_t>(1 - active_)];
+    if (preparing_ < 0) return Status::Ok;
+    assert(held_[buffer_of(preparing_)] == -1);  // a buffer being written holds no window
+    auto& steps = steps_[buffer_of(preparing_)];
     for (std::size_t c = 0; c < count && next_step_ >= 0; ++c, --next_step_) {
       if (const Status s =
               riccati_step<S, Nx, D>(system_, control_cost_, precision_at(preparing_ + next_step_),
@@ -222,6 +268,46 @@ class HorizonPlanner {
       }
     }
     return Status::Ok;
+  }
+
+  // The gains of the grid windows at `first` and `first + 1` blended by where the phase is
+  // between them, and Q at every knot alike: the knots' information q_i = Q_i mu_i.
+  [[nodiscard]] Status blend_windows(S time, long first, std::span<Step> out) {
+    const long a = window_of(first);
+    const long b = window_of(first + 1);
+    S f = a == b ? S(0) : time / step_ - static_cast<S>(first);
+    f = f < S(0) ? S(0) : (f > S(1) ? S(1) : f);
+    const auto& from = steps_[buffer_of(a)];
+    const auto& to = steps_[buffer_of(b)];
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i].feedback = (S(1) - f) * from[i].feedback + f * to[i].feedback;
+      out[i].hessian_inverse = (S(1) - f) * from[i].hessian_inverse + f * to[i].hessian_inverse;
+    }
+    for (std::size_t i = 0; i < horizon_; ++i) {
+      const long k = a + static_cast<long>(i);
+      const Mat<S, Nx, Nx> q = (S(1) - f) * precision_at(k) + f * precision_at(k + (b - a));
+      information_[i].noalias() = q * mean_[i];
+    }
+    return Status::Ok;
+  }
+
+  // The window factorised at the knots' own precisions, Q(t + i dt) (the exact quadratic part).
+  [[nodiscard]] Status factorize_at_knots(S time, std::span<Step> out) {
+    return factorize_tracking<S, Nx, D>(
+        system_, control_cost_,
+        [&](std::size_t i, Mat<S, Nx, Nx>& q) {
+          if (!motion_.empty()) {
+            q = motion_precision_;
+          } else {
+            PhaseWeights<S, K> w;
+            const S t = time + static_cast<S>(i) * step_;
+            if (const Status s = reference_.weights_at(t / duration_, w); !is_ok(s)) return s;
+            if (const Status s = reference_.precision(w, q); !is_ok(s)) return s;
+          }
+          information_[i].noalias() = q * mean_[i];
+          return Status::Ok;
+        },
+        out);
   }
 
   [[nodiscard]] Status reference_at(S t, const State& relative, State& out) const {
@@ -246,8 +332,11 @@ class HorizonPlanner {
   PhaseReference<S, D, K, P> reference_{};
   std::span<const State> motion_{};
   Mat<S, Nx, Nx> motion_precision_ = Mat<S, Nx, Nx>::Identity();
-  std::array<Mat<S, Nx, Nx>, kSlots<N + 1>> ring_{};
-  std::array<std::array<Step, kSlots<N - 1>>, 2> steps_{};  // active and in preparation
+  std::array<Mat<S, Nx, Nx>, kSlots<N + 2>> ring_{};
+  std::array<std::array<Step, kSlots<N - 1>>, kBuffers> steps_{};  // grid windows by buffer_of
+  std::array<long, kBuffers> held_{-1, -1, -1};                    // the window each holds
+  std::array<Step, kSlots<N - 1>> window_{};  // this cycle's: blended or factorised at the knots
+  std::array<State, kSlots<N>> mean_{};
   std::array<State, kSlots<N>> information_{};
   LinearSystem<S, Nx, D> system_{};
   Mat<S, D, D> control_cost_ = Mat<S, D, D>::Identity();
@@ -255,10 +344,9 @@ class HorizonPlanner {
   S step_ = S(0.01);
   S duration_ = S(1);
   long last_index_ = 1;
-  long window_first_ = -1;
-  long preparing_ = -1;  // first grid index of the window being prepared
-  long next_step_ = -1;  // its next Riccati step to compute (counting down; -1: done)
-  int active_ = 0;
+  long window_first_ = -1;  // the grid step of the blended windows
+  long preparing_ = -1;     // the window being prepared
+  long next_step_ = -1;     // its next Riccati step to compute (counting down; -1: done)
   std::size_t horizon_ = 2;
   std::size_t slice_ = 1;
   std::size_t whole_factorizations_ = 0;

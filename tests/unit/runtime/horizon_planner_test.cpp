@@ -7,6 +7,7 @@
 #include <birp/model_blob_reader.hpp>
 #include <birp/task_parameters.hpp>
 
+#include "../../support/batch_tracking.hpp"
 #include "controller_fixture.hpp"
 
 namespace birp::runtime {
@@ -46,8 +47,8 @@ struct PlannerRun {
 };
 
 // Runs a planner through the task, every `stride`-th cycle, refactorising where force(cycle)
-// says, against a planner that factorises the window from scratch in that cycle: the controls
-// and references must agree.
+// says, against a planner primed afresh in that cycle (its grid windows factorised from
+// scratch), refactorising alike: the controls and references must agree.
 template <typename Force>
 PlannerRun expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon,
                                  const State& relative, int stride, Force force) {
@@ -72,7 +73,7 @@ PlannerRun expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon,
     bool unused = false;
     EXPECT_EQ(running->plan(t, x, relative, a, reference_a, refreshed, force(i)), Status::Ok);
     EXPECT_EQ(fresh->prime(t), Status::Ok);
-    EXPECT_EQ(fresh->plan(t, x, relative, b, reference_b, unused), Status::Ok);
+    EXPECT_EQ(fresh->plan(t, x, relative, b, reference_b, unused, force(i)), Status::Ok);
     EXPECT_LT((a - b).norm(), 1e-9 * (1 + b.norm())) << "t " << t;
     EXPECT_EQ(reference_a, reference_b);
     run.refreshes += refreshed ? 1 : 0;
@@ -97,10 +98,10 @@ TEST(HorizonPlanner, BackgroundFactorisationEqualsFactorisingFromScratch) {
   }
 }
 
-// Cycles that refactorise the whole window (and so prepare nothing in the background) mixed
-// with cached ones, in blocks of four grid steps that start just after a grid crossing: the
-// cached cycles are still exact, and they factorise nothing whole: the first of them starts
-// preparing the next window, which is ready when the phase gets there.
+// Cycles that refactorise the whole window mixed with cached ones, in blocks of four grid steps
+// that start just after a grid crossing: both kinds agree with a fresh planner, and no cycle
+// factorises a grid window whole: the refactorising cycles keep the background preparation
+// going, so the cached cycle after them finds its windows ready.
 TEST(HorizonPlanner, CachedCyclesAfterRefactorisingOnesPrepareAgain) {
   const PlannerSetup setup;
   const int per_step = static_cast<int>(std::lround(setup.model->timing.time_step / 0.001));
@@ -109,8 +110,8 @@ TEST(HorizonPlanner, CachedCyclesAfterRefactorisingOnesPrepareAgain) {
     return cycle >= 3 && ((cycle - 3) / block) % 2 == 1;
   });
   EXPECT_GT(run.forced, 0);
-  EXPECT_GT(run.refreshes - run.forced, 10);                        // swaps of prepared windows
-  EXPECT_EQ(run.whole, 1U + static_cast<std::size_t>(run.forced));  // prime() and forced cycles
+  EXPECT_GT(run.refreshes - run.forced, 10);  // swaps of prepared windows
+  EXPECT_EQ(run.whole, 2U);                   // prime()'s two
 }
 
 // Run cycle by cycle through a whole task, the sliced background work is always ready when the
@@ -132,9 +133,85 @@ TEST(HorizonPlanner, BackgroundWorkIsAlwaysReadyInTime) {
       ASSERT_EQ(planner->plan(0.001 * i, x, State::Zero(), a, reference, refreshed), Status::Ok);
       swaps += refreshed ? 1 : 0;
     }
-    EXPECT_EQ(planner->whole_factorizations(), 1U) << "horizon " << horizon;  // prime() only
+    EXPECT_EQ(planner->whole_factorizations(), 2U) << "horizon " << horizon;  // prime()'s
     EXPECT_NEAR(swaps, setup.model->timing.phase_samples - 1, 1) << "horizon " << horizon;
   }
+}
+
+// Every knot t_i = t + i dt of the window takes its precision and its mean at its own phase.
+// Refactorised, the first control is the batch solution of exactly that problem, on the grid
+// and off it, with the relative frame moving; cached (grid windows blended), it is the same on
+// the grid, close off it, and continuous across a grid step. (The planner used to take Q on the
+// grid and the mean at t + i dt, up to a grid step apart: its control was up to 0.14 from the
+// exact one here, 4.7e-3 of it, and jumped by as much at every grid step.)
+TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
+  const PlannerSetup setup;
+  const auto& model = setup.model->of(Arm::Left);
+  const TrackingParameters<double>& tracking = setup.model->tracking;
+  PhaseReference<double, 3, 8, 4> reference;
+  ASSERT_EQ(reference.bind(model, {setup.frames.data(), model.frames}, tracking.min_precision,
+                           tracking.max_precision),
+            Status::Ok);
+  const double dt = setup.model->timing.time_step;
+  const double duration = setup.model->timing.duration;
+  const std::size_t horizon = 30;
+  const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.1, -0.02).finished();
+  const State x = (State() << 0.82, 0.28, 1.1, 0.05, -0.02, 0.01).finished();
+  LinearSystem<double, 6, 3> system;
+  ASSERT_EQ((make_double_integrator<double, 3>(dt, system)), Status::Ok);
+  const auto batch_control = [&](double t) {
+    birp::testing::BatchTrackingProblem problem;
+    problem.A = system.A;
+    problem.B = system.B;
+    problem.R = tracking.control_cost * Eigen::Matrix3d::Identity();
+    problem.x0 = x;
+    for (std::size_t i = 0; i < horizon; ++i) {
+      const double t_i = t + static_cast<double>(i) * dt;
+      PhaseWeights<double, 8> w;
+      Mat<double, 6, 6> precision;
+      EXPECT_EQ(reference.weights_at(t_i / duration, w), Status::Ok);
+      EXPECT_EQ(reference.precision(w, precision), Status::Ok);
+      State predicted = relative;
+      predicted.head<3>() += (t_i - t) * relative.tail<3>();
+      problem.Q.emplace_back(precision);
+      problem.q.emplace_back(precision * reference.mean(w, predicted));
+    }
+    return Eigen::Vector3d(birp::testing::solve_batch_tracking(problem).controls[0]);
+  };
+  const auto planned = [&](double t, bool force) {
+    auto planner = std::make_unique<Planner>();
+    EXPECT_EQ(setup.bind(*planner, horizon), Status::Ok);
+    EXPECT_EQ(planner->prime(t), Status::Ok);
+    Eigen::Vector3d u;
+    State mean;
+    bool refreshed = false;
+    EXPECT_EQ(planner->plan(t, x, relative, u, mean, refreshed, force), Status::Ok);
+    return u;
+  };
+  double worst_cached = 0.0;
+  for (const double grid : {3.0, 40.0, 90.0}) {
+    for (const double fraction : {0.0, 0.3, 0.5, 0.97}) {
+      const double t = (grid + fraction) * dt;
+      SCOPED_TRACE(t);
+      const Eigen::Vector3d want = batch_control(t);
+      const Eigen::Vector3d exact = planned(t, true);
+      const Eigen::Vector3d cached = planned(t, false);
+      EXPECT_LT((exact - want).norm(), 1e-7 * (1 + want.norm()))
+          << exact.transpose() << " vs " << want.transpose();
+      if (fraction == 0.0) {
+        EXPECT_LT((cached - want).norm(), 1e-7 * (1 + want.norm()));
+      }
+      worst_cached = std::max(worst_cached, (cached - want).norm() / want.norm());
+    }
+    // Across the grid step at grid + 1: the cached control does not jump.
+    const double crossing = (grid + 1) * dt;
+    const Eigen::Vector3d before = planned(crossing - 1e-9, false);
+    const Eigen::Vector3d after = planned(crossing, false);
+    EXPECT_LT((after - before).norm(), 1e-5 * (1 + after.norm()));
+  }
+  EXPECT_LT(worst_cached, 1e-3);  // 2.4e-4 measured
+  std::printf("cached control off the grid: at most %.2g of the exact one (relative)\n",
+              worst_cached);
 }
 
 TEST(HorizonPlanner, RefusesHorizonsBeyondItsCapacityAndUnboundUse) {
