@@ -100,6 +100,13 @@ class HorizonPlanner {
     // factorisation when cycles stop refactorising.
     const long first = grid_index(time);
     if (first != window_first_) {
+      // Anything but the next grid step (time going back, or jumping ahead) starts afresh: the
+      // ring of precisions only holds the windows the phase came through last.
+      if (first != window_first_ + 1) {
+        held_.fill(-1);
+        cancel_preparation();
+      }
+      window_first_ = -1;  // until both windows are held
       if (const Status s = hold_windows(first); !is_ok(s)) return s;
       window_first_ = first;
       refreshed = true;
@@ -123,8 +130,9 @@ class HorizonPlanner {
   [[nodiscard]] S time_step() const { return step_; }
   // Riccati steps computed per cycle in the background.
   [[nodiscard]] std::size_t slice() const { return slice_; }
-  // Grid windows factorised all at once (two by prime(), or one whose background preparation
-  // was not ready); forced cycles' factorisations at the knots are not counted.
+  // Grid windows factorised all at once (by prime(), two but in the last grid step or for a
+  // motion, or when the phase jumped or the background preparation was not ready); forced
+  // cycles' factorisations at the knots are not counted.
   [[nodiscard]] std::size_t whole_factorizations() const { return whole_factorizations_; }
 
  private:

@@ -214,6 +214,38 @@ TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
               worst_cached);
 }
 
+// Time that goes back or jumps ahead (to the end of the grid and back, a step back, a leap):
+// the planner's controls are still those of a planner primed afresh at that time.
+TEST(HorizonPlanner, PhaseJumpsGiveTheControlsOfAFreshPlanner) {
+  const PlannerSetup setup;
+  const double dt = setup.model->timing.time_step;
+  const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.0, -0.02).finished();
+  const State x = (State() << 0.8, 0.3, 1.1, 0.02, 0.0, 0.01).finished();
+  for (const std::size_t horizon : {2U, 4U, 50U}) {
+    SCOPED_TRACE(horizon);
+    auto running = std::make_unique<Planner>();
+    ASSERT_EQ(setup.bind(*running, horizon), Status::Ok);
+    ASSERT_EQ(running->prime(5.2 * dt), Status::Ok);
+    for (const double grid :
+         {5.2, 6.1, 6.9, 99.5, 100.0, 130.0, 5.4, 7.3, 6.2, 41.2, 100.5, 41.3, 50.5, 51.5, 1.0}) {
+      SCOPED_TRACE(grid);
+      const double t = grid * dt;
+      auto fresh = std::make_unique<Planner>();
+      ASSERT_EQ(setup.bind(*fresh, horizon), Status::Ok);
+      ASSERT_EQ(fresh->prime(t), Status::Ok);
+      Vec<double, 3> a;
+      Vec<double, 3> b;
+      State reference_a;
+      State reference_b;
+      bool refreshed = false;
+      ASSERT_EQ(running->plan(t, x, relative, a, reference_a, refreshed), Status::Ok);
+      ASSERT_EQ(fresh->plan(t, x, relative, b, reference_b, refreshed), Status::Ok);
+      EXPECT_LT((a - b).norm(), 1e-9 * (1 + b.norm()));
+      EXPECT_EQ(reference_a, reference_b);
+    }
+  }
+}
+
 TEST(HorizonPlanner, RefusesHorizonsBeyondItsCapacityAndUnboundUse) {
   const PlannerSetup setup;
   auto planner = std::make_unique<Planner>();
