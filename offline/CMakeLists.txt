@@ -3,6 +3,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_library(birp_offline STATIC
   src/output_set.cpp
+  src/anderson_acceleration.cpp
   src/arm_pose.cpp
   src/csv_table.cpp
   src/demonstration.cpp

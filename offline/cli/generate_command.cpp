@@ -51,6 +51,7 @@ int generate(const Arguments& args, const offline::ModelFile& file, const std::s
   generation.leader = parse_arm(args.value("--leader"), "--leader");
   generation.tolerance = args.number("--tolerance");
   generation.max_iterations = args.integer("--max-iterations");
+  generation.acceleration = args.integer("--acceleration");
   offline::Trajectory leader;
   if (args.given("--leader-trajectory")) {
     if (generation.mode != offline::GenerationMode::LeaderFollower) {
@@ -122,6 +123,10 @@ int generate_command(std::span<char* const> arguments) {
         offline::format_number(defaults.tolerance)},
        {"--max-iterations", "N", "synergistic/all: iteration cap",
         std::to_string(defaults.max_iterations)},
+       {"--acceleration", "M",
+        "synergistic/all: Anderson memory of the sweeps (0: plain, at most " +
+            std::to_string(offline::kMaxGenerationAcceleration) + ")",
+        std::to_string(defaults.acceleration)},
        {"--output", "OUT", "generated motions (.csv or .npy)", "", "-o"},
        {"--leader-csv", "FILE", "also write one arm's motion as a leader CSV"},
        {"--leader-csv-arm", "ARM", "the arm --leader-csv writes (default: --leader)"}},

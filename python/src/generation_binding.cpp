@@ -70,13 +70,14 @@ Motion generate_as(const offline::OfflineModel<D>& model, const offline::Task& t
 Motion generate(const ModelHandle& model, const py::object& task,
                 const std::optional<std::string>& mode, const std::string& leader,
                 const py::object& leader_trajectory, const py::object& leader_time,
-                double tolerance, int max_iterations) {
+                double tolerance, int max_iterations, int acceleration) {
   offline::GenerationOptions options;
   options.mode = mode ? offline::parse_generation_mode(*mode)
                       : model.visit([](const auto& m) { return offline::default_mode(m); });
   options.leader = side_named("leader", leader) == curi::Side::Left ? Arm::Left : Arm::Right;
   options.tolerance = finite_number(tolerance, "tolerance");
   options.max_iterations = max_iterations;
+  options.acceleration = acceleration;
   offline::Trajectory trajectory;
   if (!leader_trajectory.is_none()) {
     trajectory.position =
@@ -181,6 +182,7 @@ void bind_generation(py::module_& m) {
         py::arg("mode") = std::nullopt, py::arg("leader") = "left",
         py::arg("leader_trajectory") = py::none(), py::arg("leader_time") = py::none(),
         py::arg("tolerance") = d.tolerance, py::arg("max_iterations") = d.max_iterations,
+        py::arg("acceleration") = d.acceleration,
         "`birp generate` in-process. task: a task-file dict, a task file's path, or None for\n"
         "the mean task of a model fitted here. mode: independent, leader-follower, synergistic,\n"
         "coordinated or all (default: the model's). leader_trajectory: the leader's positions\n"

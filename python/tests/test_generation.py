@@ -137,3 +137,19 @@ def test_motion_metrics_measure_a_motion_against_its_demonstrations():
     assert m["relative_rms"] == pytest.approx(expected, rel=1e-12)
     with pytest.raises(ValueError, match=r"meet: expected shape \(2,\)"):
         birp.motion_metrics(motion, [5, 5, 5], demos)
+
+
+def test_accelerated_sweeps_reach_the_plain_sweeps_motion():
+    """Synergistic generation, Anderson-accelerated (the default) and plain: the same motion to
+    the tolerance's scale, in a fraction of the sweeps; a memory beyond the cap is refused."""
+    demos = birp.synthesize("bezier2d")
+    model = birp.fit(demos, coordination="repr", samples=50)
+    task = model.task
+    task["end"] = {"left": [5, 5], "right": [5, 5]}
+    fast = birp.generate(model, task, tolerance=1e-9)
+    plain = birp.generate(model, task, tolerance=1e-9, acceleration=0)
+    assert 5 * fast.iterations < plain.iterations
+    assert np.max(np.abs(fast.left[:, :2] - plain.left[:, :2])) < 3e-7
+    assert np.max(np.abs(fast.right[:, :2] - plain.right[:, :2])) < 3e-7
+    with pytest.raises(birp.Error):
+        birp.generate(model, task, acceleration=101)

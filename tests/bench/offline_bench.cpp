@@ -93,6 +93,34 @@ void FitPaper2D(benchmark::State& state, Coordination method) {
   }
 }
 
+// `birp paper`'s synergistic generation: both arms over start, end and relative frames, fitted
+// on the paper's 2-D demonstrations, to its new meeting point (5, 5), Gauss-Seidel sweeps to the
+// default tolerance with Anderson memory `acceleration` (0: the plain sweeps).
+void GenerateSynergisticPaper2D(benchmark::State& state) {
+  const DemonstrationSet demos = bezier_demonstrations(2);
+  const FrameLayout layout =
+      make_frame_layout("start,end", "start,end", "relative_start,relative_end",
+                        Coordination::Representation, kDefaultSigmaRepr, demos);
+  FitOptions fit;
+  fit.samples = kBezierSamples;
+  OfflineModel<2> model;
+  FitReport report;
+  if (!is_ok(fit_bimanual_model<2>(demos, layout, fit, model, report))) std::abort();
+  Task task = mean_task(demos, layout.objects);
+  const Eigen::Vector2d meet(5, 5);
+  task.end = {meet, meet};
+  const OfflineTask<2> bound = to_task_parameters<2>(task);
+  GenerationOptions options;
+  options.mode = GenerationMode::Synergistic;
+  options.acceleration = static_cast<int>(state.range(0));
+  MotionGenerator<2> generator;
+  GeneratedMotion<2> motion;
+  for (auto _ : state) {
+    if (!is_ok(generator.generate(model, bound, options, {}, motion))) state.SkipWithError("gen");
+  }
+  state.counters["sweeps"] = motion.iterations;
+}
+
 // What `birp generate` does: bind the models to the task, the per-step products of experts, the
 // Riccati recursions. Generations in `mode` with one MotionGenerator kept, as a caller generating
 // many motions does. Leader-follower is given the leader's motion, so that it times one arm's pass.
@@ -190,6 +218,10 @@ BENCHMARK_CAPTURE(FitPaper2D, none, Coordination::None)->Unit(benchmark::kMillis
 BENCHMARK_CAPTURE(FitPaper2D, repr, Coordination::Representation)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(FitPaper2D, ctrl, Coordination::Control)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(FitPaper2D, all, Coordination::All)->Unit(benchmark::kMillisecond);
+BENCHMARK(GenerateSynergisticPaper2D)
+    ->Arg(0)
+    ->Arg(kDefaultGenerationAcceleration)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(Fit, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(Fit, 7)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(GenerateRiccati, 3)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);

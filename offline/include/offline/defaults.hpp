@@ -16,5 +16,7 @@ inline constexpr double kDefaultMinPrecision = 1e-2;
 inline constexpr double kDefaultMaxPrecision = 1e6;
 inline constexpr double kDefaultGenerationTolerance = 1e-4;
 inline constexpr int kDefaultGenerationIterations = 500;
+inline constexpr int kDefaultGenerationAcceleration = 10;  // Anderson memory of the sweeps
+inline constexpr int kMaxGenerationAcceleration = 100;     // each kept difference is a motion
 
 }  // namespace birp::offline

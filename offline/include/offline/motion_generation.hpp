@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <offline/anderson_acceleration.hpp>
 #include <offline/defaults.hpp>
 #include <offline/horizon_tracker.hpp>
 #include <offline/phase_targets.hpp>
@@ -18,7 +19,8 @@ namespace birp::offline {
 //   leader-follower the leader's motion is given (or generated independently), the follower's
 //                   relative frame follows it step by step;
 //   synergistic     both unknown: start independent, then Gauss-Seidel leader-follower sweeps
-//                   (new left from old right, new right from new left) to a tolerance;
+//                   (new left from old right, new right from new left) to a tolerance, the
+//                   sweeps Anderson-accelerated (AndersonAcceleration);
 //   coordinated     both arms in one stacked Riccati problem with the relative-motion cost;
 //   all             coordinated control with the relative frames, iterated like synergistic.
 enum class GenerationMode { Independent, LeaderFollower, Synergistic, Coordinated, All };
@@ -31,6 +33,8 @@ struct GenerationOptions {
   Arm leader = Arm::Left;
   double tolerance = kDefaultGenerationTolerance;  // largest position change between sweeps
   int max_iterations = kDefaultGenerationIterations;
+  int acceleration = kDefaultGenerationAcceleration;  // Anderson memory (0: plain sweeps), at
+                                                      // most kMaxGenerationAcceleration
 };
 
 template <int D>
@@ -64,6 +68,33 @@ double largest_position_change(const States<D>& a, const States<D>& b) {
   for (std::size_t t = 0; t < a.size(); ++t)
     largest = std::max(largest, (a[t].template head<D>() - b[t].template head<D>()).norm());
   return largest;
+}
+
+// Both arms' motions as one vector (the accelerator's iterate) and back.
+template <int D>
+Eigen::VectorXd flatten(const std::array<States<D>, 2>& states) {
+  constexpr Eigen::Index N = 2 * D;
+  Eigen::VectorXd out(static_cast<Eigen::Index>(states[0].size() + states[1].size()) * N);
+  Eigen::Index at = 0;
+  for (const States<D>& arm : states) {
+    for (const auto& x : arm) {
+      out.segment<N>(at) = x;
+      at += N;
+    }
+  }
+  return out;
+}
+
+template <int D>
+void unflatten(const Eigen::VectorXd& in, std::array<States<D>, 2>& states) {
+  constexpr Eigen::Index N = 2 * D;
+  Eigen::Index at = 0;
+  for (States<D>& arm : states) {
+    for (auto& x : arm) {
+      x = in.segment<N>(at);
+      at += N;
+    }
+  }
 }
 
 // Everything one generation needs: per arm the targets with and without the relative frame and
@@ -218,7 +249,10 @@ template <int D>
                                      const OfflineTask<D>& task, const GenerationOptions& options,
                                      const std::vector<Vec<double, 2 * D>>& leader,
                                      GeneratedMotion<D>& out) {
-  if (options.max_iterations < 1 || !(options.tolerance >= 0.0)) return Status::InvalidArgument;
+  if (options.max_iterations < 1 || !(options.tolerance >= 0.0) || options.acceleration < 0 ||
+      options.acceleration > kMaxGenerationAcceleration) {
+    return Status::InvalidArgument;
+  }
   if (const Status s = generator.begin(model, task); !is_ok(s)) return s;
   out = {};
   out.time_step = model.timing.time_step;
@@ -262,6 +296,7 @@ template <int D>
         }
       }
       out.converged = false;
+      AndersonAcceleration acceleration(static_cast<std::size_t>(options.acceleration));
       for (out.iterations = 1; out.iterations <= options.max_iterations; ++out.iterations) {
         const std::array<States<D>, 2> previous = out.states;
         if (all) {
@@ -280,6 +315,9 @@ template <int D>
         if (out.residual <= options.tolerance) {
           out.converged = true;
           return Status::Ok;
+        }
+        if (out.iterations < options.max_iterations) {
+          unflatten<D>(acceleration.next(flatten<D>(previous), flatten<D>(out.states)), out.states);
         }
       }
       out.iterations = options.max_iterations;

@@ -35,11 +35,13 @@ struct Fixture {
 
   GeneratedMotion<D> generate(GenerationMode mode, const std::vector<Vec<double, N>>& leader = {},
                               int max_iterations = kDefaultGenerationIterations,
-                              double tolerance = kDefaultGenerationTolerance) const {
+                              double tolerance = kDefaultGenerationTolerance,
+                              int acceleration = kDefaultGenerationAcceleration) const {
     GenerationOptions options;
     options.mode = mode;
     options.max_iterations = max_iterations;
     options.tolerance = tolerance;
+    options.acceleration = acceleration;
     GeneratedMotion<D> out;
     EXPECT_EQ(generate_motion<D>(model, task, options, leader, out), Status::Ok);
     return out;
@@ -205,7 +207,7 @@ TEST(MotionGeneration, SynergisticIterationConvergesToAFixedPoint) {
   const GeneratedMotion<2> motion = f.generate(GenerationMode::Synergistic, {}, 5000, 1e-10);
   EXPECT_TRUE(motion.converged);
   EXPECT_LE(motion.residual, 1e-10);
-  EXPECT_GT(motion.iterations, 10);
+  EXPECT_GT(motion.iterations, 2);
   GenerationOptions options;
   options.mode = GenerationMode::LeaderFollower;
   options.leader = Arm::Right;
@@ -219,6 +221,38 @@ TEST(MotionGeneration, SynergisticIterationConvergesToAFixedPoint) {
   EXPECT_FALSE(capped.converged);
   EXPECT_EQ(capped.iterations, 1);
   EXPECT_GT(capped.residual, 1e-3);
+}
+
+// Anderson-accelerated sweeps reach the plain Gauss-Seidel sweeps' fixed point in a fraction of
+// the sweeps: with the relative frames alone (synergistic) and with the relative-motion cost
+// too (all), in 2-D and 3-D.
+template <int D>
+void expect_acceleration_reaches_the_fixed_point(Coordination coordination, GenerationMode mode) {
+  const Fixture<D> f(coordination);
+  const GeneratedMotion<D> plain = f.generate(mode, {}, 5000, 1e-9, 0);
+  const GeneratedMotion<D> fast = f.generate(mode, {}, 5000, 1e-9);
+  ASSERT_TRUE(plain.converged);
+  ASSERT_TRUE(fast.converged);
+  EXPECT_LT(5 * fast.iterations, plain.iterations);
+  double largest = 0.0;  // in position, as the sweeps' tolerance
+  for (std::size_t h = 0; h < 2; ++h) {
+    for (std::size_t t = 0; t < plain.states[h].size(); ++t) {
+      largest =
+          std::max(largest, (fast.states[h][t] - plain.states[h][t]).template head<D>().norm());
+    }
+  }
+  EXPECT_LT(largest, 3e-7);  // each within about tolerance / (1 - rate) of it: 4e-8 here
+  std::printf("D = %d, %s: %d plain sweeps, %d accelerated, %.1e apart\n", D, to_string(mode),
+              plain.iterations, fast.iterations, largest);
+}
+
+TEST(MotionGeneration, AcceleratedSweepsReachThePlainSweepsFixedPoint) {
+  expect_acceleration_reaches_the_fixed_point<2>(Coordination::Representation,
+                                                 GenerationMode::Synergistic);
+  expect_acceleration_reaches_the_fixed_point<2>(Coordination::All, GenerationMode::All);
+  expect_acceleration_reaches_the_fixed_point<3>(Coordination::Representation,
+                                                 GenerationMode::Synergistic);
+  expect_acceleration_reaches_the_fixed_point<3>(Coordination::All, GenerationMode::All);
 }
 
 // A follower with frames start and relative moves with its start and its leader: shifting both
