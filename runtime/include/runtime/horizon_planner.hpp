@@ -70,9 +70,7 @@ class HorizonPlanner {
   [[nodiscard]] Status prime(S time) {
     if (!ready_) return Status::InvalidArgument;
     if (!std::isfinite(time)) return Status::NonFinite;
-    cancel_preparation();
-    held_.fill(-1);
-    window_first_ = -1;
+    forget_windows();
     const long first = grid_index(time);
     if (const Status s = hold_windows(first); !is_ok(s)) return s;
     window_first_ = first;
@@ -102,10 +100,7 @@ class HorizonPlanner {
     if (first != window_first_) {
       // Anything but the next grid step (time going back, or jumping ahead) starts afresh: the
       // ring of precisions only holds the windows the phase came through last.
-      if (first != window_first_ + 1) {
-        held_.fill(-1);
-        cancel_preparation();
-      }
+      if (first != window_first_ + 1) forget_windows();
       window_first_ = -1;  // until both windows are held
       if (const Status s = hold_windows(first); !is_ok(s)) return s;
       window_first_ = first;
@@ -114,10 +109,12 @@ class HorizonPlanner {
     begin_preparation(first);
     if (const Status s = advance_preparation(slice_); !is_ok(s)) return s;
     const std::span<Step> steps{window_.data(), horizon_ - 1};
-    const Status quadratic =
-        force_refactorize ? factorize_at_knots(time, steps) : blend_windows(time, first, steps);
-    if (!is_ok(quadratic)) return quadratic;
-    refreshed = refreshed || force_refactorize;
+    if (force_refactorize) {
+      if (const Status s = factorize_at_knots(time, steps); !is_ok(s)) return s;
+      refreshed = true;
+    } else {
+      blend_windows(time, first, steps);
+    }
     if (const Status s = update_targets<S, Nx, D>(system_, {information_.data(), horizon_}, steps);
         !is_ok(s)) {
       return s;
@@ -142,9 +139,7 @@ class HorizonPlanner {
   [[nodiscard]] Status prepare(S step, S duration, std::size_t samples, S control_cost,
                                std::size_t horizon, S control_period) {
     ready_ = false;
-    window_first_ = -1;
-    held_.fill(-1);
-    cancel_preparation();
+    forget_windows();
     if (horizon < 2 || horizon > kSlots<N>) return Status::CapacityExceeded;
     if (!(control_cost > S(0)) || !(duration > S(0)) || !(control_period > S(0)) || samples < 2) {
       return Status::InvalidArgument;
@@ -188,19 +183,20 @@ class HorizonPlanner {
     return ring_[static_cast<std::size_t>(grid) % kSlots<N + 2>];
   }
 
-  [[nodiscard]] Status compute_precision(long grid) {
-    Mat<S, Nx, Nx>& out = precision_at(grid);
+  // Q at time t (s on the reference's clock; a motion's is constant).
+  [[nodiscard]] Status precision_at_time(S t, Mat<S, Nx, Nx>& out) const {
     if (!motion_.empty()) {
       out = motion_precision_;
       return Status::Ok;
     }
-    const long clamped = grid > last_index_ ? last_index_ : grid;
     PhaseWeights<S, K> w;
-    if (const Status s = reference_.weights_at(static_cast<S>(clamped) * step_ / duration_, w);
-        !is_ok(s)) {
-      return s;
-    }
+    if (const Status s = reference_.weights_at(t / duration_, w); !is_ok(s)) return s;
     return reference_.precision(w, out);
+  }
+
+  [[nodiscard]] Status compute_precision(long grid) {
+    const long clamped = grid > last_index_ ? last_index_ : grid;
+    return precision_at_time(static_cast<S>(clamped) * step_, precision_at(grid));
   }
 
   // The windows at grid steps `first` and `first + 1`, from the background preparation or, when
@@ -257,6 +253,13 @@ class HorizonPlanner {
     next_step_ = static_cast<long>(horizon_) - 2;
   }
 
+  // No grid window held, none being prepared.
+  void forget_windows() {
+    held_.fill(-1);
+    window_first_ = -1;
+    cancel_preparation();
+  }
+
   void cancel_preparation() {
     preparing_ = -1;
     next_step_ = -1;
@@ -280,7 +283,7 @@ class HorizonPlanner {
 
   // The gains of the grid windows at `first` and `first + 1` blended by where the phase is
   // between them, and Q at every knot alike: the knots' information q_i = Q_i mu_i.
-  [[nodiscard]] Status blend_windows(S time, long first, std::span<Step> out) {
+  void blend_windows(S time, long first, std::span<Step> out) {
     const long a = window_of(first);
     const long b = window_of(first + 1);
     S f = a == b ? S(0) : time / step_ - static_cast<S>(first);
@@ -296,7 +299,6 @@ class HorizonPlanner {
       const Mat<S, Nx, Nx> q = (S(1) - f) * precision_at(k) + f * precision_at(k + (b - a));
       information_[i].noalias() = q * mean_[i];
     }
-    return Status::Ok;
   }
 
   // The window factorised at the knots' own precisions, Q(t + i dt) (the exact quadratic part).
@@ -304,14 +306,8 @@ class HorizonPlanner {
     return factorize_tracking<S, Nx, D>(
         system_, control_cost_,
         [&](std::size_t i, Mat<S, Nx, Nx>& q) {
-          if (!motion_.empty()) {
-            q = motion_precision_;
-          } else {
-            PhaseWeights<S, K> w;
-            const S t = time + static_cast<S>(i) * step_;
-            if (const Status s = reference_.weights_at(t / duration_, w); !is_ok(s)) return s;
-            if (const Status s = reference_.precision(w, q); !is_ok(s)) return s;
-          }
+          if (const Status s = precision_at_time(time + static_cast<S>(i) * step_, q); !is_ok(s))
+            return s;
           information_[i].noalias() = q * mean_[i];
           return Status::Ok;
         },
