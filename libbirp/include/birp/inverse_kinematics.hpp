@@ -4,12 +4,24 @@
 
 namespace birp {
 
-// A tool position, and optionally an orientation, in the chain's root frame.
+// A tool position, and optionally an orientation, in the chain's root frame. Make one with at()
+// or posed(): in an aggregate initialiser, `{}` for the orientation default-constructs the Eigen
+// matrix, which leaves it uninitialised (garbage solve_ik rightly rejects as non-finite, now and
+// then).
 template <typename S>
 struct IkTarget {
   Vec<S, 3> position = Vec<S, 3>::Zero();
   Mat<S, 3, 3> orientation = Mat<S, 3, 3>::Identity();
   bool constrain_orientation = false;
+
+  // The position only; the orientation left free.
+  [[nodiscard]] static IkTarget at(const Vec<S, 3>& position) {
+    return {position, Mat<S, 3, 3>::Identity(), false};
+  }
+  // Position and orientation.
+  [[nodiscard]] static IkTarget posed(const Vec<S, 3>& position, const Mat<S, 3, 3>& orientation) {
+    return {position, orientation, true};
+  }
 };
 
 template <typename S, int NJ>

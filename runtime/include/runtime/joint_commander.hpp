@@ -59,8 +59,7 @@ class JointCommander {
   // The targets for a tool position, from the current targets; nothing changes until commit().
   [[nodiscard]] Status command(const Vec<S, 3>& position, JointCommand<S, NJ>& out) const {
     IkResult<S, NJ> ik;
-    const Status status =
-        solve_ik(chain_, IkTarget<S>{position, {}, false}, targets_, options_, ik);
+    const Status status = solve_ik(chain_, IkTarget<S>::at(position), targets_, options_, ik);
     if (status != Status::Ok && status != Status::Unreachable) return status;
     out.unreachable = status == Status::Unreachable;
     const Vec<S, NJ> step = (ik.q - targets_).cwiseMax(-max_step_).cwiseMin(max_step_);

@@ -1,3 +1,6 @@
+#include <array>
+#include <new>
+
 #include <gtest/gtest.h>
 
 #include <birp/curi_arms.hpp>
@@ -19,13 +22,6 @@ SerialChain<S, curi::kArmJoints> left_arm() {
       curi::make_arm_chain<S>(curi::Side::Left, {}, curi::ArmMount::V2, curi::Tool::HandTcp, chain),
       Status::Ok);
   return chain;
-}
-
-// Not IkTarget<S>{position, {}, false}: the `{}` default-constructs the Eigen orientation, which
-// leaves it uninitialised (garbage that solve_ik rightly rejects as non-finite on some targets).
-template <typename S>
-IkTarget<S> position_target(const Vec<S, 3>& position) {
-  return {position, Mat<S, 3, 3>::Identity(), false};
 }
 
 // A random configuration kept 0.05 rad inside the limits, and a start up to `spread` rad away
@@ -62,7 +58,7 @@ TEST(InverseKinematics, ReachesRandomReachablePositionsWithinLimits) {
     ASSERT_EQ(forward_kinematics(chain, truth, pose), Status::Ok);
     IkResult<double, 7> result;
     const Status status =
-        solve_ik(chain, position_target<double>(pose.translation), start, options, result);
+        solve_ik(chain, IkTarget<double>::at(pose.translation), start, options, result);
     EXPECT_EQ(status, Status::Ok) << "trial " << trial << " error " << result.position_error;
     EXPECT_TRUE(within_limits(chain, result.q));
     RigidTransform<double> reached_pose;
@@ -83,7 +79,7 @@ TEST(InverseKinematics, ReachesRandomReachablePosesWithOrientation) {
     RigidTransform<double> pose;
     ASSERT_EQ(forward_kinematics(chain, truth, pose), Status::Ok);
     IkResult<double, 7> result;
-    ASSERT_EQ(solve_ik(chain, IkTarget<double>{pose.translation, pose.rotation, true}, start,
+    ASSERT_EQ(solve_ik(chain, IkTarget<double>::posed(pose.translation, pose.rotation), start,
                        options, result),
               Status::Ok)
         << "trial " << trial << " errors " << result.position_error << " m, "
@@ -104,7 +100,7 @@ TEST(InverseKinematics, FloatReachesWithinSinglePrecision) {
     RigidTransform<float> pose;
     ASSERT_EQ(forward_kinematics(chain, truth, pose), Status::Ok);
     IkResult<float, 7> result;
-    EXPECT_EQ(solve_ik(chain, position_target<float>(pose.translation), start, options, result),
+    EXPECT_EQ(solve_ik(chain, IkTarget<float>::at(pose.translation), start, options, result),
               Status::Ok)
         << "trial " << trial << " error " << result.position_error;
     EXPECT_TRUE(within_limits(chain, result.q));
@@ -119,7 +115,7 @@ TEST(InverseKinematics, ReportsUnreachableTargetsWithoutNaN) {
   for (const Vec<double, 3>& far : {Vec<double, 3>(3.0, 2.0, 1.0), Vec<double, 3>(0.2, 0.0, -2.0),
                                     Vec<double, 3>(-4.0, -4.0, 4.0)}) {
     IkResult<double, 7> result;
-    EXPECT_EQ(solve_ik(chain, position_target<double>(far), start, options, result),
+    EXPECT_EQ(solve_ik(chain, IkTarget<double>::at(far), start, options, result),
               Status::Unreachable);
     EXPECT_TRUE(result.q.allFinite());
     EXPECT_TRUE(within_limits(chain, result.q));
@@ -138,15 +134,29 @@ TEST(InverseKinematics, RefusesNonFiniteInput) {
   IkResult<double, 7> result;
   result.q.setConstant(0.123);
   const Vec<double, 3> nan(std::numeric_limits<double>::quiet_NaN(), 0, 0);
-  EXPECT_EQ(
-      solve_ik(chain, position_target<double>(nan), Joints<double>::Zero().eval(), {}, result),
-      Status::NonFinite);
+  EXPECT_EQ(solve_ik(chain, IkTarget<double>::at(nan), Joints<double>::Zero().eval(), {}, result),
+            Status::NonFinite);
   EXPECT_TRUE(result.q.isConstant(0.123));  // untouched
   Joints<double> bad_start = Joints<double>::Zero();
   bad_start[2] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(solve_ik(chain, position_target<double>(Vec<double, 3>(0.5, 0.3, 1.0)), bad_start, {},
-                     result),
-            Status::NonFinite);
+  EXPECT_EQ(
+      solve_ik(chain, IkTarget<double>::at(Vec<double, 3>(0.5, 0.3, 1.0)), bad_start, {}, result),
+      Status::NonFinite);
+}
+
+// A position target built over memory full of NaN bit patterns (what a stack may hold): its
+// orientation is defined, and free. (`IkTarget<S>{position, {}, false}` left it as it found it:
+// the runtime's IK refused such targets as non-finite, now and then.)
+TEST(InverseKinematics, APositionTargetHasADefinedFreeOrientation) {
+  alignas(IkTarget<double>) std::array<unsigned char, sizeof(IkTarget<double>)> storage{};
+  storage.fill(0xFF);
+  const auto* target =
+      new (storage.data()) IkTarget<double>(IkTarget<double>::at(Vec<double, 3>(0.5, 0.3, 1.0)));
+  EXPECT_TRUE(target->orientation.isIdentity());
+  EXPECT_FALSE(target->constrain_orientation);
+  const IkTarget<double> posed =
+      IkTarget<double>::posed(Vec<double, 3>(0.5, 0.3, 1.0), Mat<double, 3, 3>::Identity());
+  EXPECT_TRUE(posed.constrain_orientation);
 }
 
 // The posture term works in the task's null space: the target is still reached, and the
@@ -166,9 +176,8 @@ TEST(InverseKinematics, PostureActsInTheNullSpace) {
     with_posture.posture = with_posture.posture.cwiseMin(chain.upper).cwiseMax(chain.lower);
     IkResult<double, 7> a;
     IkResult<double, 7> b;
-    ASSERT_EQ(solve_ik(chain, position_target<double>(pose.translation), start, plain, a),
-              Status::Ok);
-    ASSERT_EQ(solve_ik(chain, position_target<double>(pose.translation), start, with_posture, b),
+    ASSERT_EQ(solve_ik(chain, IkTarget<double>::at(pose.translation), start, plain, a), Status::Ok);
+    ASSERT_EQ(solve_ik(chain, IkTarget<double>::at(pose.translation), start, with_posture, b),
               Status::Ok);
     closer += (b.q - with_posture.posture).norm() < (a.q - with_posture.posture).norm() ? 1 : 0;
   }

@@ -176,10 +176,9 @@ TYPED_TEST(NoAllocation, KinematicsAndInverseKinematics) {
   EXPECT_EQ((build_serial_chain<S, 7>(torso_end, curi::kRightArm, {}, chain)), Status::Ok);
   EXPECT_EQ(forward_kinematics(chain, q, pose, &jacobian), Status::Ok);
   EXPECT_EQ(
-      solve_ik(chain, IkTarget<S>{pose.translation, pose.rotation, true}, start, options, result),
+      solve_ik(chain, IkTarget<S>::posed(pose.translation, pose.rotation), start, options, result),
       Status::Ok);
-  EXPECT_EQ(solve_ik(chain, IkTarget<S>{Vec<S, 3>::Constant(S(5)), Mat<S, 3, 3>::Identity(), false},
-                     start, options, result),
+  EXPECT_EQ(solve_ik(chain, IkTarget<S>::at(Vec<S, 3>::Constant(S(5))), start, options, result),
             Status::Unreachable);
   EXPECT_EQ(scope.allocations(), 0U);
 }
