@@ -16,6 +16,8 @@
 
 #include <birp/inverse_kinematics.hpp>
 
+#include "runtime_task.hpp"
+
 namespace birp::integration {
 
 using Vec3 = Vec<double, 3>;
@@ -74,15 +76,8 @@ struct PouringTask {
     return motion.time_step * static_cast<double>(leader().size() - 1);
   }
 
-  // The runtime's view of the task: the same fixed frames.
   [[nodiscard]] TaskParameters<double, 3> runtime_task() const {
-    TaskParameters<double, 3> out;
-    out.start = task.start;
-    out.end = task.end;
-    out.object_count = task.object_count;
-    for (std::size_t i = 0; i < task.object_count; ++i)
-      out.objects[i] = task.objects[i];
-    return out;
+    return integration::runtime_task(task);
   }
 };
 

@@ -23,7 +23,8 @@ namespace birp::runtime {
 // (predicted at constant velocity) -> Riccati (quadratic part cached between phase-grid steps,
 // linear terms every cycle) -> first control -> next Cartesian state -> IK -> joint limits and
 // per-cycle steps. Synergistic mode runs both arms, each relative to the other's latest
-// commanded state (one Gauss-Seidel sweep per cycle). Tracking mode follows given motions.
+// planned motion over the window (one Gauss-Seidel sweep per cycle). Tracking mode follows
+// given motions.
 //
 // Objects are large (a model, two planners): give them static storage.
 template <typename S, int K, int P, int N, int NJ>
@@ -115,6 +116,7 @@ class Controller {
       state_[index(a)] = State::Zero();
       state_[index(a)].template head<D>() = position;
       if (const Status s = planner_[index(a)].prime(S(0)); !is_ok(s)) return s;
+      planner_[index(a)].hold_plan(S(0), state_[index(a)]);
     }
     leader_.reset();
     phase_time_ = S(0);
@@ -131,6 +133,8 @@ class Controller {
   }
 
   [[nodiscard]] bool started() const { return started_; }
+  // Whether the configured controller commands arm `a` (the follower, or both arms).
+  [[nodiscard]] bool commands(Arm a) const { return configured_ && commands(config_, a); }
   [[nodiscard]] const Model& model() const { return model_; }
 
  private:
@@ -226,17 +230,12 @@ class Controller {
     std::array<JointCommand<S, NJ>, 2> joint{};
     for (const Arm a : {Arm::Left, Arm::Right}) {
       if (!out.arm[index(a)].active) continue;
-      State relative = State::Zero();
-      if (config_.mode == ControlMode::LeaderFollower) {
-        relative << leader.position, leader.velocity;
-      } else if (config_.mode == ControlMode::Synergistic) {
-        relative = next[index(other(a))];  // the other arm's latest commanded state
-      }
+      predict_relative(a, leader);
       Vec<S, D> acceleration;
       bool refreshed = false;
-      if (!is_ok(planner_[index(a)].plan(phase_time_, state_[index(a)], relative, acceleration,
-                                         out.arm[index(a)].reference, refreshed,
-                                         config_.refactorize_every_cycle))) {
+      if (!is_ok(planner_[index(a)].plan(
+              phase_time_, state_[index(a)], {relative_.data(), config_.horizon}, acceleration,
+              out.arm[index(a)].reference, refreshed, config_.refactorize_every_cycle))) {
         return CycleStatus::HoldingNonFinite;
       }
       out.events.quadratic_refreshed = out.events.quadratic_refreshed || refreshed;
@@ -263,6 +262,25 @@ class Controller {
     state_ = next;
     phase_time_ += config_.control_period;
     return finished() ? CycleStatus::Finished : CycleStatus::Tracking;
+  }
+
+  // Arm a's relative frame at each knot of its window: the leader at constant velocity, or the
+  // other arm's own latest plan (the right arm's from the last cycle for the left arm, the left
+  // arm's from this cycle for the right one: one Gauss-Seidel sweep per cycle, warm-started by
+  // the last).
+  void predict_relative(Arm a, const LeaderEstimate<S>& leader) {
+    const S step = planner_[index(a)].time_step();
+    for (std::size_t i = 0; i < config_.horizon; ++i) {
+      const S ahead = static_cast<S>(i) * step;
+      State& relative = relative_[i];
+      if (config_.mode == ControlMode::LeaderFollower) {
+        relative << leader.position + ahead * leader.velocity, leader.velocity;
+      } else if (config_.mode == ControlMode::Synergistic) {
+        relative = planner_[index(other(a))].planned_at(phase_time_ + ahead);
+      } else {
+        relative.setZero();  // tracking: no relative frame
+      }
+    }
   }
 
   // Decelerates every active arm at the configured rate and holds it.
@@ -313,6 +331,7 @@ class Controller {
   std::array<HorizonPlanner<S, K, P, N>, 2> planner_{};
   std::array<JointCommander<S, NJ>, 2> commander_{};
   std::array<State, 2> state_{};
+  std::array<State, kSlots<N>> relative_{};  // the planned arm's relative frame, knot by knot
   LeaderMonitor<S> leader_{};
   LinearSystem<S, Nx, D> period_{};
   Config config_{};

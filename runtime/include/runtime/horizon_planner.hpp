@@ -22,9 +22,11 @@ namespace birp::runtime {
 // off it agrees with the exact factorisation to first order in Q's change over a step. Grid
 // windows are factorised in the background, a few Riccati steps per cycle, the window at g + 2
 // while the phase is between g and g + 1. Every cycle recomputes only the blend and the linear
-// terms, from references at the knots' phases with the relative frame predicted at constant
-// velocity. force_refactorize instead factorises the window at the knots' own precisions (the
-// worst case). The first windows are factorised by prime(), outside the cycle.
+// terms, from references at the knots' phases, each with the relative frame given for it (the
+// leader predicted, or the other arm's own plan). Each plan is rolled out over the window, so
+// that the other arm can take it as its relative frame. force_refactorize instead factorises the
+// window at the knots' own precisions (the worst case). The first windows are factorised by
+// prime(), outside the cycle.
 template <typename S, int K, int P, int N>
 class HorizonPlanner {
  public:
@@ -78,20 +80,21 @@ class HorizonPlanner {
     return Status::Ok;
   }
 
-  // Plans from state x at `time` (s on the reference's clock) with the relative frame at
-  // `relative` ([x; xdot] of the other arm, ignored without a relative frame). Writes the first
-  // control (an acceleration) and the reference at `time`; `refreshed` when the grid windows
-  // changed or the window was factorised whole.
-  [[nodiscard]] Status plan(S time, const State& x, const State& relative, Vec<S, D>& acceleration,
-                            State& reference, bool& refreshed, bool force_refactorize = false) {
+  // Plans from state x at `time` (s on the reference's clock) with the relative frame at knot i
+  // (time + i time_step()) at relative[i] ([x; xdot] of the other arm, ignored without a
+  // relative frame; at least horizon() of them). Writes the first control (an acceleration) and
+  // the reference at `time`; `refreshed` when the grid windows changed or the window was
+  // factorised whole.
+  [[nodiscard]] Status plan(S time, const State& x, std::span<const State> relative,
+                            Vec<S, D>& acceleration, State& reference, bool& refreshed,
+                            bool force_refactorize = false) {
     refreshed = false;
-    if (!ready_) return Status::InvalidArgument;
-    if (!std::isfinite(time) || !x.allFinite() || !relative.allFinite()) return Status::NonFinite;
+    if (!ready_ || relative.size() < horizon_) return Status::InvalidArgument;
+    if (!std::isfinite(time) || !x.allFinite()) return Status::NonFinite;
     for (std::size_t i = 0; i < horizon_; ++i) {
+      if (!relative[i].allFinite()) return Status::NonFinite;
       const S ahead = static_cast<S>(i) * step_;
-      State predicted = relative;
-      predicted.template head<D>() += ahead * relative.template tail<D>();
-      if (const Status s = reference_at(time + ahead, predicted, mean_[i]); !is_ok(s)) return s;
+      if (const Status s = reference_at(time + ahead, relative[i], mean_[i]); !is_ok(s)) return s;
     }
     reference = mean_[0];
     // The grid windows are kept current in every cycle, so that the worst case stays one
@@ -120,7 +123,35 @@ class HorizonPlanner {
       return s;
     }
     acceleration = optimal_control(steps[0], x);
-    return acceleration.allFinite() ? Status::Ok : Status::NonFinite;
+    if (!acceleration.allFinite()) return Status::NonFinite;
+    // The states the window's controls lead to, one per knot.
+    planned_time_ = time;
+    return roll_out<S, Nx, D>(system_, x, steps, {planned_.data(), horizon_}, {});
+  }
+
+  // The plan is x held still from `time` (before the first plan()).
+  void hold_plan(S time, const State& x) {
+    planned_time_ = time;
+    State still = x;
+    still.template tail<D>().setZero();
+    planned_.fill(still);
+  }
+
+  // The last plan's state at time t: interpolated between its knots, held before the first and
+  // continued at constant velocity after the last.
+  [[nodiscard]] State planned_at(S t) const {
+    const S position = (t - planned_time_) / step_;
+    if (!(position > S(0))) return planned_[0];
+    const std::size_t last = horizon_ - 1;
+    if (position >= static_cast<S>(last)) {
+      State out = planned_[last];
+      out.template head<D>() +=
+          (t - planned_time_ - static_cast<S>(last) * step_) * planned_[last].template tail<D>();
+      return out;
+    }
+    const auto below = static_cast<std::size_t>(position);
+    const S f = position - static_cast<S>(below);
+    return (S(1) - f) * planned_[below] + f * planned_[below + 1];
   }
 
   [[nodiscard]] S duration() const { return duration_; }
@@ -342,6 +373,8 @@ class HorizonPlanner {
   std::array<Step, kSlots<N - 1>> window_{};  // this cycle's: blended or factorised at the knots
   std::array<State, kSlots<N>> mean_{};
   std::array<State, kSlots<N>> information_{};
+  std::array<State, kSlots<N>> planned_{};  // the last plan, knot by knot from planned_time_
+  S planned_time_ = S(0);
   LinearSystem<S, Nx, D> system_{};
   Mat<S, D, D> control_cost_ = Mat<S, D, D>::Identity();
   Mat<S, Nx, Nx> value_ = Mat<S, Nx, Nx>::Zero();  // the preparation's running P

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <runtime/horizon_planner.hpp>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +17,14 @@ namespace {
 
 using Planner = HorizonPlanner<double, 8, 4, 100>;
 using State = Vec<double, 6>;
+
+// The relative frame at every knot of a window: moving on at its velocity, `step` per knot.
+std::vector<State> at_constant_velocity(const State& relative, double step) {
+  std::vector<State> knots(100, relative);
+  for (std::size_t i = 0; i < knots.size(); ++i)
+    knots[i].head<3>() += static_cast<double>(i) * step * relative.tail<3>();
+  return knots;
+}
 
 struct PlannerSetup {
   std::unique_ptr<BimanualModel<double, 3, 8, 4>> model =
@@ -52,6 +62,7 @@ struct PlannerRun {
 template <typename Force>
 PlannerRun expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon,
                                  const State& relative, int stride, Force force) {
+  const std::vector<State> knots = at_constant_velocity(relative, setup.model->timing.time_step);
   auto running = std::make_unique<Planner>();
   auto fresh = std::make_unique<Planner>();
   if (!is_ok(setup.bind(*running, horizon)) || !is_ok(setup.bind(*fresh, horizon)) ||
@@ -71,9 +82,9 @@ PlannerRun expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon,
     State reference_b;
     bool refreshed = false;
     bool unused = false;
-    EXPECT_EQ(running->plan(t, x, relative, a, reference_a, refreshed, force(i)), Status::Ok);
+    EXPECT_EQ(running->plan(t, x, knots, a, reference_a, refreshed, force(i)), Status::Ok);
     EXPECT_EQ(fresh->prime(t), Status::Ok);
-    EXPECT_EQ(fresh->plan(t, x, relative, b, reference_b, unused, force(i)), Status::Ok);
+    EXPECT_EQ(fresh->plan(t, x, knots, b, reference_b, unused, force(i)), Status::Ok);
     EXPECT_LT((a - b).norm(), 1e-9 * (1 + b.norm())) << "t " << t;
     EXPECT_EQ(reference_a, reference_b);
     run.refreshes += refreshed ? 1 : 0;
@@ -124,13 +135,14 @@ TEST(HorizonPlanner, BackgroundWorkIsAlwaysReadyInTime) {
     ASSERT_EQ(planner->prime(0.0), Status::Ok);
     State x = State::Zero();
     x.head<3>() = Vec<double, 3>(0.8, 0.3, 1.1);
+    const std::vector<State> still(100, State::Zero());
     int swaps = 0;
     const int cycles = static_cast<int>(setup.model->timing.duration / 0.001);
     for (int i = 0; i < cycles + 500; ++i) {
       Vec<double, 3> a;
       State reference;
       bool refreshed = false;
-      ASSERT_EQ(planner->plan(0.001 * i, x, State::Zero(), a, reference, refreshed), Status::Ok);
+      ASSERT_EQ(planner->plan(0.001 * i, x, still, a, reference, refreshed), Status::Ok);
       swaps += refreshed ? 1 : 0;
     }
     EXPECT_EQ(planner->whole_factorizations(), 2U) << "horizon " << horizon;  // prime()'s
@@ -156,10 +168,11 @@ TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
   const double duration = setup.model->timing.duration;
   const std::size_t horizon = 30;
   const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.1, -0.02).finished();
+  const std::vector<State> knots = at_constant_velocity(relative, dt);
   const State x = (State() << 0.82, 0.28, 1.1, 0.05, -0.02, 0.01).finished();
   LinearSystem<double, 6, 3> system;
   ASSERT_EQ((make_double_integrator<double, 3>(dt, system)), Status::Ok);
-  const auto batch_control = [&](double t) {
+  const auto batch = [&](double t) {
     birp::testing::BatchTrackingProblem problem;
     problem.A = system.A;
     problem.B = system.B;
@@ -176,8 +189,9 @@ TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
       problem.Q.emplace_back(precision);
       problem.q.emplace_back(precision * reference.mean(w, predicted));
     }
-    return Eigen::Vector3d(birp::testing::solve_batch_tracking(problem).controls[0]);
+    return birp::testing::solve_batch_tracking(problem);
   };
+  const auto batch_control = [&](double t) { return Eigen::Vector3d(batch(t).controls[0]); };
   const auto planned = [&](double t, bool force) {
     auto planner = std::make_unique<Planner>();
     EXPECT_EQ(setup.bind(*planner, horizon), Status::Ok);
@@ -185,7 +199,7 @@ TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
     Eigen::Vector3d u;
     State mean;
     bool refreshed = false;
-    EXPECT_EQ(planner->plan(t, x, relative, u, mean, refreshed, force), Status::Ok);
+    EXPECT_EQ(planner->plan(t, x, knots, u, mean, refreshed, force), Status::Ok);
     return u;
   };
   double worst_cached = 0.0;
@@ -212,6 +226,35 @@ TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
   EXPECT_LT(worst_cached, 1e-3);  // 2.4e-4 measured
   std::printf("cached control off the grid: at most %.2g of the exact one (relative)\n",
               worst_cached);
+
+  // The plan rolled out over the window (what the other arm of a synergistic task takes as its
+  // relative frame) is the batch solution's states; between knots it is interpolated, past the
+  // last one continued at its velocity.
+  const double t = 40.3 * dt;
+  auto planner = std::make_unique<Planner>();
+  ASSERT_EQ(setup.bind(*planner, horizon), Status::Ok);
+  ASSERT_EQ(planner->prime(t), Status::Ok);
+  planner->hold_plan(t, x);  // before the first plan: x, standing still
+  State still = x;
+  still.tail<3>().setZero();
+  EXPECT_EQ(planner->planned_at(t + 7.5 * dt), still);
+  Eigen::Vector3d u;
+  State mean;
+  bool refreshed = false;
+  ASSERT_EQ(planner->plan(t, x, knots, u, mean, refreshed, true), Status::Ok);
+  const birp::testing::BatchTrackingSolution solution = batch(t);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < horizon; ++i) {
+    const State want = solution.states[i];
+    worst = std::max(worst, (planner->planned_at(t + static_cast<double>(i) * dt) - want).norm());
+  }
+  EXPECT_LT(worst, 1e-7);
+  const State between = 0.5 * (solution.states[2] + solution.states[3]);
+  EXPECT_LT((planner->planned_at(t + 2.5 * dt) - between).norm(), 1e-7);
+  State beyond = solution.states[horizon - 1];
+  beyond.head<3>() += 2.0 * dt * beyond.tail<3>();
+  EXPECT_LT((planner->planned_at(t + static_cast<double>(horizon + 1) * dt) - beyond).norm(), 1e-7);
+  EXPECT_EQ(planner->planned_at(t - dt), State(solution.states[0]));
 }
 
 // Time that goes back or jumps ahead (to the end of the grid and back, a step back, a leap):
@@ -219,7 +262,8 @@ TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
 TEST(HorizonPlanner, PhaseJumpsGiveTheControlsOfAFreshPlanner) {
   const PlannerSetup setup;
   const double dt = setup.model->timing.time_step;
-  const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.0, -0.02).finished();
+  const std::vector<State> relative =
+      at_constant_velocity((State() << 0.8, -0.3, 1.1, 0.05, 0.0, -0.02).finished(), dt);
   const State x = (State() << 0.8, 0.3, 1.1, 0.02, 0.0, 0.01).finished();
   for (const std::size_t horizon : {2U, 4U, 50U}) {
     SCOPED_TRACE(horizon);
@@ -254,13 +298,20 @@ TEST(HorizonPlanner, RefusesHorizonsBeyondItsCapacityAndUnboundUse) {
   Vec<double, 3> a;
   State reference;
   bool refreshed = false;
-  EXPECT_EQ(planner->plan(0.0, State::Zero(), State::Zero(), a, reference, refreshed),
+  const std::vector<State> still(100, State::Zero());
+  EXPECT_EQ(planner->plan(0.0, State::Zero(), still, a, reference, refreshed),
             Status::InvalidArgument);
   ASSERT_EQ(setup.bind(*planner, 10), Status::Ok);
   State nan = State::Zero();
   nan[2] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(planner->plan(0.0, nan, State::Zero(), a, reference, refreshed), Status::NonFinite);
-  EXPECT_EQ(planner->plan(0.0, State::Zero(), nan, a, reference, refreshed), Status::NonFinite);
+  EXPECT_EQ(planner->plan(0.0, nan, still, a, reference, refreshed), Status::NonFinite);
+  std::vector<State> nan_knot = still;
+  nan_knot[9] = nan;  // the horizon's last knot
+  EXPECT_EQ(planner->plan(0.0, State::Zero(), nan_knot, a, reference, refreshed),
+            Status::NonFinite);
+  // Fewer relative frames than knots.
+  EXPECT_EQ(planner->plan(0.0, State::Zero(), {still.data(), 9}, a, reference, refreshed),
+            Status::InvalidArgument);
 }
 
 }  // namespace
