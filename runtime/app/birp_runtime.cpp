@@ -1,5 +1,6 @@
 // birp-runtime: the robot loop (docs/runtime.md). Validates everything before touching a bus,
-// then brings the follower arm up, controls it every period and shuts down in order.
+// then brings the commanded arms up (the follower, or both), controls them every period and
+// shuts down in order.
 #include <cstdio>
 #include <drivers/bounded_file.hpp>
 #include <drivers/bus_load.hpp>
@@ -55,11 +56,18 @@ const char* arm_name(Arm a) {
   return a == Arm::Left ? "left" : "right";
 }
 
-// The frames the follower's model uses must all be given: a default frame at the origin would
+const char* mode_name(const RuntimeOptions& o) {
+  return app::kRobotModeNames[o.mode == ControlMode::Synergistic ? 1 : 0].data();
+}
+
+// The arms the run commands: the follower, or both.
+bool commands(const RuntimeOptions& o, Arm a) {
+  return o.mode == ControlMode::Synergistic || a == *o.follower;
+}
+
+// The frames an arm's model uses must all be given: a default frame at the origin would
 // silently move the task.
-bool task_covers_model(const CuriController& controller, const RuntimeOptions& o) {
-  const Arm f = *o.follower;
-  const auto& model = controller.model().of(f);
+bool task_covers_arm(const CuriController::Model::Phase& model, Arm f, const RuntimeOptions& o) {
   bool ok = true;
   const auto require = [&](bool given, const char* option, const char* arm) {
     if (!given)
@@ -97,7 +105,16 @@ bool task_covers_model(const CuriController& controller, const RuntimeOptions& o
   return ok;
 }
 
-// Validates the blob and binds the follower's model to the task: nothing has touched a bus yet.
+bool task_covers_model(const CuriController& controller, const RuntimeOptions& o) {
+  bool ok = true;
+  for (const Arm f : {Arm::Left, Arm::Right}) {
+    if (commands(o, f)) ok = task_covers_arm(controller.model().of(f), f, o) && ok;
+  }
+  return ok;
+}
+
+// Validates the blob and binds the commanded arms' models to the task: nothing has touched a bus
+// yet.
 bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
   std::vector<std::byte> blob;
   if (!read_model_file(o.model, blob)) return false;
@@ -111,16 +128,17 @@ bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
     std::fprintf(stderr, "error: CURI's arm chains: %s\n", to_string(s));
     return false;
   }
-  if (o.joints) {  // the configured limits, within the description's (checked when read)
-    auto& follower_chain = chains[index(*o.follower)];
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (!o.joints || !commands(o, a)) continue;
+    // The configured limits, within the description's (checked when read).
     for (int j = 0; j < curi::kArmJoints; ++j) {
-      follower_chain.lower[j] = (*o.joints)[static_cast<std::size_t>(j)].lower;
-      follower_chain.upper[j] = (*o.joints)[static_cast<std::size_t>(j)].upper;
+      chains[index(a)].lower[j] = (*o.joints)[static_cast<std::size_t>(j)].lower;
+      chains[index(a)].upper[j] = (*o.joints)[static_cast<std::size_t>(j)].upper;
     }
   }
   ControllerConfig<double, curi::kArmJoints> config = curi_default_config();
-  config.mode = ControlMode::LeaderFollower;
-  config.follower = *o.follower;
+  config.mode = o.mode;
+  if (o.follower) config.follower = *o.follower;
   config.coordination = o.coordination;
   config.control_period = 1e-9 * static_cast<double>(o.cycle_ns);
   config.horizon = o.horizon;
@@ -137,8 +155,8 @@ bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
   if (!is_ok(report.status)) {
     std::fprintf(stderr,
                  "error: the model (coordination %s) does not fit this task or configuration "
-                 "(leader-follower, --coordination %s): %s (%s)\n",
-                 coordination_name(*model),
+                 "(%s, --coordination %s): %s (%s)\n",
+                 coordination_name(*model), mode_name(o),
                  kOnlineCoordinationNames[static_cast<std::size_t>(o.coordination)].data(),
                  to_string(report.status), report.field);
   }
@@ -161,10 +179,10 @@ drivers::ArmConfig arm_config(const RuntimeOptions& o) {
   return config;
 }
 
-// The arm's cyclic traffic, plus the leader's poses when they share the bus (three classic
+// An arm's cyclic traffic on `bus`, plus the leader's poses when they share it (three classic
 // frames of 8 bytes, or one FD frame of 48 without bit rate switch, per pose; worst-case
 // stuffing).
-bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
+bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config, const std::string& bus) {
   drivers::BusLoad load;
   const drivers::Status s = drivers::ArmMaster::check(config, load);
   if (s == drivers::Status::InvalidArgument) {
@@ -172,7 +190,7 @@ bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
     return false;
   }
   double leader = 0.0;
-  if (o.leader_bus == o.follower_bus) {
+  if (o.mode == ControlMode::LeaderFollower && o.leader_bus == bus) {
     const bool fd = o.leader_format == drivers::FrameFormat::Fd;
     const drivers::FrameBits bits =
         drivers::frame_bits(o.leader_format, false, fd ? drivers::kLeaderPoseFdLength : 8);
@@ -180,9 +198,8 @@ bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
   }
   const double total = load.load_max + leader;
   std::printf("bus load on %s: %u frames per %lld us cycle, %.1f %% (worst case %.1f %%)",
-              o.follower_bus.c_str(), load.frames_per_cycle,
-              static_cast<long long>(o.cycle_ns / 1000), 100.0 * load.load_min,
-              100.0 * load.load_max);
+              bus.c_str(), load.frames_per_cycle, static_cast<long long>(o.cycle_ns / 1000),
+              100.0 * load.load_min, 100.0 * load.load_max);
   if (leader > 0.0) {
     std::printf(" + leader %.1f %% at %.0f Hz (%s)", 100.0 * leader, o.leader_rate_hz,
                 o.leader_format == drivers::FrameFormat::Fd ? "FD" : "classic");
@@ -199,10 +216,17 @@ bool bus_fits(const RuntimeOptions& o, const drivers::ArmConfig& config) {
   return true;
 }
 
-// The drives the bring-up enabled, once the loop controls.
-void print_drives(const drivers::ArmConfig& config) {
-  std::printf("drives: %zu in operation enabled, cyclic synchronous position, nodes",
-              config.joint_count);
+// The bus each commanded arm's drives are on.
+const std::string& arm_bus(const RuntimeOptions& o, Arm a) {
+  return o.mode == ControlMode::Synergistic ? o.arm_bus[index(a)] : o.follower_bus;
+}
+
+// The drives the bring-up enabled, once the loop controls (per arm when there are two).
+void print_drives(const RuntimeOptions& o, const drivers::ArmConfig& config, Arm a) {
+  const bool both = o.mode == ControlMode::Synergistic;
+  std::printf("drives%s%s%s%s: %zu in operation enabled, cyclic synchronous position, nodes",
+              both ? " of the " : "", both ? arm_name(a) : "", both ? " arm on " : "",
+              both ? arm_bus(o, a).c_str() : "", config.joint_count);
   for (std::size_t j = 0; j < config.joint_count; ++j)
     std::printf("%s %u", j == 0 ? "" : ",", static_cast<unsigned>(config.joints[j].node_id));
   std::printf("\n");
@@ -229,28 +253,41 @@ void print_summary(const RobotLoop& loop, const RuntimeOptions& o, std::uint64_t
     std::printf("%s %s %llu", s == CycleStatus::Tracking ? "" : ",", to_string(s),
                 static_cast<unsigned long long>(st.count(s)));
   }
-  const drivers::LeaderPoseCounters& lc = loop.leader().counters();
-  std::printf(
-      "\nsummary: leader on %s: %llu frames, %llu poses, %llu malformed, %llu missed in %llu "
-      "gaps, %llu late or duplicate, %llu incomplete, %llu resyncs\n",
-      o.leader_bus.c_str(), static_cast<unsigned long long>(lc.frames),
-      static_cast<unsigned long long>(lc.poses), static_cast<unsigned long long>(lc.malformed),
-      static_cast<unsigned long long>(lc.missed), static_cast<unsigned long long>(lc.gaps),
-      static_cast<unsigned long long>(lc.late_or_duplicate),
-      static_cast<unsigned long long>(lc.incomplete), static_cast<unsigned long long>(lc.resyncs));
-  const drivers::ArmCounters& ac = loop.arm().counters();
-  std::printf("summary: arm %s; %llu frames read, %llu foreign, %llu malformed, %llu not sent\n",
-              to_string(loop.arm().phase()), static_cast<unsigned long long>(ac.frames),
-              static_cast<unsigned long long>(ac.foreign),
-              static_cast<unsigned long long>(ac.malformed),
-              static_cast<unsigned long long>(ac.tx_failures));
+  std::printf("\n");
+  if (loop.has_leader()) {
+    const drivers::LeaderPoseCounters& lc = loop.leader().counters();
+    std::printf(
+        "summary: leader on %s: %llu frames, %llu poses, %llu malformed, %llu missed in %llu "
+        "gaps, %llu late or duplicate, %llu incomplete, %llu resyncs\n",
+        o.leader_bus.c_str(), static_cast<unsigned long long>(lc.frames),
+        static_cast<unsigned long long>(lc.poses), static_cast<unsigned long long>(lc.malformed),
+        static_cast<unsigned long long>(lc.missed), static_cast<unsigned long long>(lc.gaps),
+        static_cast<unsigned long long>(lc.late_or_duplicate),
+        static_cast<unsigned long long>(lc.incomplete),
+        static_cast<unsigned long long>(lc.resyncs));
+  }
+  const bool both = loop.drives(Arm::Left) && loop.drives(Arm::Right);
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (!loop.drives(a)) continue;
+    const drivers::ArmCounters& ac = loop.arm(a).counters();
+    std::printf(
+        "summary: %s%sarm %s; %llu frames read, %llu foreign, %llu malformed, %llu not sent\n",
+        both ? arm_name(a) : "", both ? " " : "", to_string(loop.arm(a).phase()),
+        static_cast<unsigned long long>(ac.frames), static_cast<unsigned long long>(ac.foreign),
+        static_cast<unsigned long long>(ac.malformed),
+        static_cast<unsigned long long>(ac.tx_failures));
+  }
   if (loop.failure() != LoopFailure::None) {
-    const drivers::ArmFault& fault = loop.arm().fault();
     std::printf("summary: FAILED: %s", to_string(loop.failure()));
-    if (fault.kind != drivers::FaultKind::None && fault.joint < 0)
-      std::printf(" (%s on the bus)", to_string(fault.kind));
-    if (fault.kind != drivers::FaultKind::None && fault.joint >= 0)
-      std::printf(" (%s at joint %d)", to_string(fault.kind), fault.joint + 1);
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      const drivers::ArmFault& fault = loop.arm(a).fault();
+      if (!loop.drives(a) || fault.kind == drivers::FaultKind::None) continue;
+      const char* side = both ? arm_name(a) : "";
+      const char* space = both ? " " : "";
+      if (fault.joint < 0) std::printf(" (%s on the %s%sbus)", to_string(fault.kind), side, space);
+      if (fault.joint >= 0)
+        std::printf(" (%s at %s%sjoint %d)", to_string(fault.kind), side, space, fault.joint + 1);
+    }
     if (loop.failure() == LoopFailure::ControllerStartFailed)
       std::printf(" (%s)", to_string(loop.start_status()));
     std::printf("\n");
@@ -278,6 +315,49 @@ bool open_leader_bus(drivers::SocketCanBus& bus, const RuntimeOptions& o) {
   return true;
 }
 
+// The buses the mode needs, opened: the follower's and the leader's, or each arm's.
+struct Buses {
+  std::array<drivers::SocketCanBus, 2> arm;  // leader-follower: the follower's is arm[0]
+  drivers::SocketCanBus leader;
+};
+
+int open_buses(const RuntimeOptions& o, Buses& buses) {
+  if (o.mode == ControlMode::Synergistic) {
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (!drivers::open_or_report(buses.arm[index(a)], arm_bus(o, a).c_str(), false))
+        return kExitFault;
+    }
+    return 0;
+  }
+  if (!drivers::open_or_report(buses.arm[0], o.follower_bus.c_str(), false)) return kExitFault;
+  if (!open_leader_bus(buses.leader, o)) return buses.leader.is_open() ? kExitBadInput : kExitFault;
+  return 0;
+}
+
+std::unique_ptr<RobotLoop> make_loop(const RuntimeOptions& o, CuriController& controller,
+                                     Buses& buses) {
+  if (o.mode == ControlMode::Synergistic) {
+    return std::make_unique<RobotLoop>(controller, ArmBuses{buses.arm[0], buses.arm[1]},
+                                       drivers::monotonic_now_ns);
+  }
+  return std::make_unique<RobotLoop>(controller, buses.arm[0], buses.leader,
+                                     drivers::monotonic_now_ns);
+}
+
+// Every commanded arm's phase, for the line printed at each change of state.
+void print_state(const RobotLoop& loop) {
+  const bool both = loop.drives(Arm::Left) && loop.drives(Arm::Right);
+  std::printf("state: %s (", to_string(loop.state()));
+  const char* separator = "";
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (!loop.drives(a)) continue;
+    std::printf("%s%s%sarm %s", separator, both ? arm_name(a) : "", both ? " " : "",
+                to_string(loop.arm(a).phase()));
+    separator = ", ";
+  }
+  std::printf(")\n");
+}
+
 // Paced by absolute deadlines; after an overrun the schedule restarts from now rather than
 // running back-to-back cycles no drive could answer.
 int run(const RuntimeOptions& o) {
@@ -285,7 +365,12 @@ int run(const RuntimeOptions& o) {
   controller->set_clock(controller_clock);
   if (!configure_controller(o, *controller)) return kExitBadInput;
   const drivers::ArmConfig config = arm_config(o);
-  if (!bus_fits(o, config)) return kExitBadInput;
+  LoopSetup setup;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (!commands(o, a)) continue;
+    if (!bus_fits(o, config, arm_bus(o, a))) return kExitBadInput;
+    setup.arm[index(a)] = config;
+  }
   if (o.check_only) {
     std::printf("check: the settings, the model and the task are valid; no bus was opened\n");
     return 0;
@@ -294,23 +379,26 @@ int run(const RuntimeOptions& o) {
   const double rate = 1e9 / static_cast<double>(o.cycle_ns);
   const double logged_s = o.duration_s > 0.0 ? o.duration_s + 60.0 : 600.0;
   std::vector<CycleRecord> log(o.log.empty() ? 0 : static_cast<std::size_t>(logged_s * rate));
-  drivers::SocketCanBus arm_bus;
-  drivers::SocketCanBus leader_bus;
-  if (!drivers::open_or_report(arm_bus, o.follower_bus.c_str(), false)) return kExitFault;
-  if (!open_leader_bus(leader_bus, o)) return leader_bus.is_open() ? kExitBadInput : kExitFault;
+  auto buses = std::make_unique<Buses>();
+  if (const int status = open_buses(o, *buses); status != 0) return status;
   if (o.realtime) (void)app::enter_realtime(o.priority);
   drivers::install_stop_handlers();
 
-  auto loop =
-      std::make_unique<RobotLoop>(*controller, arm_bus, leader_bus, drivers::monotonic_now_ns);
+  const std::unique_ptr<RobotLoop> loop = make_loop(o, *controller, *buses);
   std::int64_t next = drivers::monotonic_now_ns();
-  if (const drivers::Status s = loop->start(config, *o.follower, o.leader_base_id, log, next);
-      !is_ok(s)) {
+  setup.leader_base_id = o.leader_base_id;
+  setup.log = log;
+  if (const drivers::Status s = loop->start(setup, next); !is_ok(s)) {
     std::fprintf(stderr, "error: the arm master refused to start: %s\n", to_string(s));
     return kExitFault;
   }
-  std::printf("bringing up the %s arm on %s, leader on %s\n", arm_name(*o.follower),
-              o.follower_bus.c_str(), o.leader_bus.c_str());
+  if (o.mode == ControlMode::Synergistic) {
+    std::printf("bringing up both arms: the left arm on %s, the right arm on %s\n",
+                arm_bus(o, Arm::Left).c_str(), arm_bus(o, Arm::Right).c_str());
+  } else {
+    std::printf("bringing up the %s arm on %s, leader on %s\n", arm_name(*o.follower),
+                o.follower_bus.c_str(), o.leader_bus.c_str());
+  }
   std::fflush(stdout);
   const std::int64_t begin = next;
   std::int64_t control_start = 0;
@@ -328,7 +416,7 @@ int run(const RuntimeOptions& o) {
       if (finished) cause = StopCause::Finished;
       if (timed_out) cause = StopCause::BringUpTimeout;
       if (cause == StopCause::BringUpTimeout)
-        std::fprintf(stderr, "error: the arm did not come up within 30 s\n");
+        std::fprintf(stderr, "error: the drives did not come up within 30 s\n");
       if (cause == StopCause::Finished) std::printf("the motion is finished: shutting down\n");
       if (cause != StopCause::None) loop->request_shutdown();
     }
@@ -338,8 +426,10 @@ int run(const RuntimeOptions& o) {
     if (before != loop->state()) {
       if (loop->state() == LoopState::Controlling) control_start = now;
       // Once per change of state, never in steady cycling.
-      std::printf("state: %s (arm %s)\n", to_string(loop->state()), to_string(loop->arm().phase()));
-      if (loop->state() == LoopState::Controlling) print_drives(config);
+      print_state(*loop);
+      for (const Arm a : {Arm::Left, Arm::Right}) {
+        if (loop->state() == LoopState::Controlling && loop->drives(a)) print_drives(o, config, a);
+      }
       std::fflush(stdout);
     }
     next += o.cycle_ns;
@@ -352,7 +442,9 @@ int run(const RuntimeOptions& o) {
   const RunAssessment outcome = assess_run(*loop, cause);
   print_summary(*loop, o, control_cycles, outcome);
   if (!o.log.empty()) {
-    if (!app::write_cycle_log_csv(o.log, {log.data(), loop->logged()})) return kExitFault;
+    const app::CycleLogColumns columns{loop->has_leader(),
+                                       {loop->drives(Arm::Left), loop->drives(Arm::Right)}};
+    if (!app::write_cycle_log_csv(o.log, {log.data(), loop->logged()}, columns)) return kExitFault;
     std::printf("log: %zu cycles in %s%s\n", loop->logged(), o.log.c_str(),
                 loop->unlogged() > 0 ? " (the buffer filled: later cycles not logged)" : "");
   }

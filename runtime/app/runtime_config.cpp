@@ -293,10 +293,13 @@ bool parse_runtime_config(std::string_view text, const std::string& path, Runtim
   ConfigReader r(path);
   r.only(root, "",
          {"model",
+          "mode",
           "arm",
           "coordination",
           "follower_bus",
           "leader_bus",
+          "left_bus",
+          "right_bus",
           "cycle_us",
           "horizon",
           "duration",
@@ -318,6 +321,17 @@ bool parse_runtime_config(std::string_view text, const std::string& path, Runtim
   r.path(root, "", "log", o.log);
   r.text(root, "", "follower_bus", o.follower_bus);
   r.text(root, "", "leader_bus", o.leader_bus);
+  r.text(root, "", "left_bus", o.arm_bus[index(Arm::Left)]);
+  r.text(root, "", "right_bus", o.arm_bus[index(Arm::Right)]);
+  if (const toml::node* node = r.find(root, "mode")) {
+    const std::optional<ControlMode> mode =
+        robot_mode(node->value<std::string_view>().value_or(""));
+    if (mode) {
+      o.mode = *mode;
+    } else {
+      r.fail(node->source(), "mode", "must be \"leader-follower\" or \"synergistic\"");
+    }
+  }
   if (const toml::node* node = r.find(root, "arm")) {
     const std::optional<std::string_view> arm = node->value<std::string_view>();
     if (arm == "left" || arm == "right") {

@@ -13,24 +13,29 @@ namespace birp::runtime::app {
 const char* const kUsage =
     R"(usage: birp-runtime [MODEL.birp] [--config FILE] [--follower-bus IF] [--leader-bus IF]
                     [--arm left|right] [task frames] [options]
+       birp-runtime [MODEL.birp] --mode synergistic --left-bus IF --right-bus IF
+                    [task frames] [options]
 
-The robot loop (docs/runtime.md): brings the follower arm's CiA 402 drives up on its bus,
-follows the leader's pose stream from the leader bus with the model's leader-follower
-controller, one cycle per period (clock_nanosleep, absolute deadlines), and shuts down in order
-on SIGINT / SIGTERM, after --duration, or once the motion is finished (--until-finished). The
-leader's poses are taken in both formats of docs/leader-pose-protocol.md. Exit status 0 when the
-motion was finished; 3 when the run ended in order without finishing it (no leader, a stale
-leader, stopped early: the summary says which); 1 on a fault or failure; 2 on bad input (usage,
-model blob, task, a bus configuration that does not fit, an FD leader on a classic interface).
+The robot loop (docs/runtime.md). Leader-follower (the default): brings the follower arm's
+CiA 402 drives up on its bus and follows the leader's pose stream from the leader bus with the
+model's leader-follower controller. Synergistic: brings both arms up, each on its own bus (14
+drives do not fit one), and runs the model's synergistic controller, the arms coordinated every
+cycle, no leader. One cycle per period (clock_nanosleep, absolute deadlines); a fault on either
+arm quick-stops both; shuts down in order on SIGINT / SIGTERM, after --duration, or once the
+motion is finished (--until-finished). The leader's poses are taken in both formats of
+docs/leader-pose-protocol.md. Exit status 0 when the motion was finished; 3 when the run ended in
+order without finishing it (no leader, a stale leader, stopped early: the summary says which); 1
+on a fault or failure; 2 on bad input (usage, model blob, task, a bus configuration that does
+not fit, an FD leader on a classic interface).
 
 Settings come from the configuration file (--config, TOML; docs/runtime.md), then from the
 command line over it: every option below but --config and --check has a key of the same name
 there (dashes as underscores; --no-realtime is `realtime = false`; MODEL.birp is `model`), the
 task frames go in a [task] table (--task is its `file`), the drives' node IDs, scaling and
-limits in seven [[joints]] tables. MODEL.birp, the buses and --arm are required from one or the
-other.
+limits in seven [[joints]] tables (the same on each driven arm's bus). MODEL.birp, the buses and
+(leader-follower) --arm are required from one or the other.
 
-Task frames (robot frame, m; those the follower's model uses are required):
+Task frames (robot frame, m; those the commanded arms' models use are required):
   --task FILE.json     a task file as birp fit and birp generate write it (all of its frames;
                        the options below replace what it says)
   --start-left X,Y,Z   --start-right X,Y,Z   the hands' start frames
@@ -42,13 +47,20 @@ Options:
   --config FILE             read the settings from FILE first
   --check                   validate the settings, the model and the task, print the bus
                             load, and exit (0 when all is well) without opening a bus
-  --arm left|right          the arm that follows (the other one leads, from the leader bus)
+  --mode leader-follower|synergistic
+                            one follower arm and a leader stream (default), or both arms
+  --arm left|right          leader-follower: the arm that follows (the other one leads, from
+                            the leader bus)
+  --follower-bus IF         leader-follower: the follower's drives (may be the leader bus)
+  --leader-bus IF           leader-follower: the leader's poses
+  --left-bus IF             synergistic: the left arm's drives
+  --right-bus IF            synergistic: the right arm's drives (another interface)
   --coordination as-fitted|relative-frames|independent
-                            what the follower runs of the model's coordination: all of it
+                            what the commanded arms run of the model's coordination: all of it
                             (default; a model whose coordination this controller cannot run,
-                            or whose follower has no relative frame, is refused), the relative
-                            frame only (a relative-motion cost left out), or nothing (the
-                            follower on its own frames, ignoring the leader)
+                            or where no commanded arm has a relative frame, is refused), the
+                            relative frames only (a relative-motion cost left out), or nothing
+                            (each arm on its own frames, ignoring the other)
   --cycle-us US             control period, also the SYNC period (default 4000)
   --horizon N               receding-horizon steps (default 50, at most 100)
   --duration S              stop after S seconds of control (default: until a signal)
@@ -115,6 +127,31 @@ CLI::Range range(Range r) {
   return CLI::Range(r.min, r.max);
 }
 
+// Each mode's buses and arm, required, and the other mode's refused: a setting that would be
+// ignored is a mistake to report, not to run with.
+bool buses_fit_mode(const RuntimeOptions& o) {
+  const bool synergistic = o.mode == ControlMode::Synergistic;
+  const auto& left = o.arm_bus[index(Arm::Left)];
+  const auto& right = o.arm_bus[index(Arm::Right)];
+  const char* problem = nullptr;
+  if (o.model.empty()) {
+    problem = "MODEL.birp is required";
+  } else if (!synergistic && (o.follower_bus.empty() || o.leader_bus.empty() || !o.follower)) {
+    problem = "--follower-bus, --leader-bus and --arm are required in leader-follower mode";
+  } else if (!synergistic && (!left.empty() || !right.empty())) {
+    problem = "--left-bus and --right-bus are for --mode synergistic";
+  } else if (synergistic && (left.empty() || right.empty())) {
+    problem = "--left-bus and --right-bus are required in synergistic mode";
+  } else if (synergistic && left == right) {
+    problem = "--left-bus and --right-bus must differ: each arm's drives need their own bus";
+  } else if (synergistic && (!o.follower_bus.empty() || !o.leader_bus.empty() || o.follower)) {
+    problem = "--arm, --follower-bus and --leader-bus are for leader-follower mode";
+  }
+  if (problem == nullptr) return true;
+  std::fprintf(stderr, "error: %s (on the command line or in the configuration file)\n", problem);
+  return false;
+}
+
 }  // namespace
 
 ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOptions& o) {
@@ -137,8 +174,14 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
     if (!read_task_file(path, o, file_error)) throw CLI::ValidationError(file_error);
   });
   app.add_option("model", o.model);
+  app.add_option("--mode")
+      ->check(
+          CLI::IsMember(std::vector<std::string>(kRobotModeNames.begin(), kRobotModeNames.end())))
+      ->each([&](const std::string& name) { o.mode = *robot_mode(name); });
   app.add_option("--follower-bus", o.follower_bus);
   app.add_option("--leader-bus", o.leader_bus);
+  app.add_option("--left-bus", o.arm_bus[index(Arm::Left)]);
+  app.add_option("--right-bus", o.arm_bus[index(Arm::Right)]);
   app.add_option("--arm")
       ->check(CLI::IsMember({"left", "right"}))
       ->each([&](const std::string& arm) { o.follower = arm == "left" ? Arm::Left : Arm::Right; });
@@ -195,12 +238,7 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
   }
   if (help) return ParseResult::Help;
   if (app.count("--cycle-us") > 0) o.cycle_ns = cycle_us * 1000;
-  if (o.model.empty() || o.follower_bus.empty() || o.leader_bus.empty() || !o.follower) {
-    std::fprintf(stderr,
-                 "error: MODEL.birp, --follower-bus, --leader-bus and --arm are required (on "
-                 "the command line or in the configuration file)\n");
-    return ParseResult::BadInput;
-  }
+  if (!buses_fit_mode(o)) return ParseResult::BadInput;
   if (o.heartbeat_timeout_ms <= o.heartbeat_ms) {
     std::fprintf(stderr, "error: --heartbeat-timeout-ms must exceed --heartbeat-ms\n");
     return ParseResult::BadInput;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <runtime/controller_config.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -47,9 +48,10 @@ inline constexpr double kUnitQuaternionTolerance = 1e-3;
   return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).normalized();
 }
 
-// One drive of the follower arm as the configuration file describes it; without a [[joints]]
-// list the runtime uses CURI's documented default map (drivers::curi_arm_config) and the joint
-// limits of the robot description.
+// One drive of an arm as the configuration file describes it, the same on each driven arm's bus
+// (CURI's arms are the same drives, mirrored); without a [[joints]] list the runtime uses CURI's
+// documented default map (drivers::curi_arm_config) and the joint limits of the robot
+// description.
 struct JointSettings {
   std::uint8_t node_id = 0;
   drivers::JointScaling scaling;
@@ -57,14 +59,26 @@ struct JointSettings {
   double upper = 0.0;
 };
 
+// The control modes the robot program runs, by their names in settings (--mode, `mode`):
+// leader-follower (one arm follows the leader's pose stream) and synergistic (both arms, each on
+// its own bus). Tracking is the controller's, not a robot task's.
+inline constexpr std::array<std::string_view, 2> kRobotModeNames{"leader-follower", "synergistic"};
+[[nodiscard]] constexpr std::optional<ControlMode> robot_mode(std::string_view name) {
+  if (name == kRobotModeNames[0]) return ControlMode::LeaderFollower;
+  if (name == kRobotModeNames[1]) return ControlMode::Synergistic;
+  return std::nullopt;
+}
+
 // birp-runtime's settings: the configuration file's, then the command line's over them
 // (kUsage in runtime_options.cpp says what each one means).
 struct RuntimeOptions {
   std::string config;  // the file read, if any
   std::string model;
-  std::string follower_bus;
+  ControlMode mode = ControlMode::LeaderFollower;
+  std::string follower_bus;  // leader-follower
   std::string leader_bus;
   std::optional<Arm> follower;
+  std::array<std::string, 2> arm_bus{};  // synergistic: each arm's bus, indexed by index(Arm)
   OnlineCoordination coordination = OnlineCoordination::AsFitted;
   std::array<std::optional<Vec<double, 3>>, 2> start{};  // indexed by index(Arm)
   std::array<std::optional<Vec<double, 3>>, 2> end{};

@@ -34,26 +34,79 @@ const char* to_string(LoopFailure failure) {
   return "?";
 }
 
-drivers::Status RobotLoop::start(const drivers::ArmConfig& arm_config, Arm follower,
-                                 std::uint32_t leader_base_id, std::span<CycleRecord> log,
-                                 std::int64_t now_ns) {
-  // The classic set's three identifiers and the FD one: base .. base + 3.
-  const drivers::CanFilter leader_set{leader_base_id, 0x7FC, false};
-  if (leader_base_id % 4 != 0) return drivers::Status::InvalidArgument;
-  if (const drivers::Status s = leader_bus_.set_filters({&leader_set, 1}); !is_ok(s)) return s;
-  receiver_ = drivers::LeaderPoseReceiver({leader_base_id, 50'000'000});
-  if (const drivers::Status s = arm_.start(arm_config, now_ns); !is_ok(s)) return s;
-  follower_ = follower;
-  log_ = log;
+drivers::Status RobotLoop::start(const LoopSetup& setup, std::int64_t now_ns) {
+  // A follower needs its leader's bus; two arms (synergistic, tracking) have none.
+  const bool follows = controller_.commands(Arm::Left) != controller_.commands(Arm::Right);
+  if (follows != (leader_bus_ != nullptr)) return drivers::Status::InvalidArgument;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (setup.arm[index(a)].has_value() != controller_.commands(a))
+      return drivers::Status::InvalidArgument;
+    drivers::BusLoad load;
+    if (setup.arm[index(a)].has_value()) {
+      if (const drivers::Status s = drivers::ArmMaster::check(*setup.arm[index(a)], load);
+          !is_ok(s)) {
+        return s;
+      }
+    }
+  }
+  if (leader_bus_ != nullptr) {
+    // The classic set's three identifiers and the FD one: base .. base + 3.
+    const drivers::CanFilter leader_set{setup.leader_base_id, 0x7FC, false};
+    if (setup.leader_base_id % 4 != 0) return drivers::Status::InvalidArgument;
+    if (const drivers::Status s = leader_bus_->set_filters({&leader_set, 1}); !is_ok(s)) return s;
+    receiver_ = drivers::LeaderPoseReceiver({setup.leader_base_id, 50'000'000});
+  }
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    driven_[index(a)] = setup.arm[index(a)].has_value();
+    enable_requested_[index(a)] = false;
+    shutting_down_[index(a)] = false;
+    if (!driven_[index(a)]) continue;
+    if (const drivers::Status s = arms_[index(a)].start(*setup.arm[index(a)], now_ns); !is_ok(s)) {
+      return s;
+    }
+  }
+  log_ = setup.log;
   logged_ = 0;
   unlogged_ = 0;
   cycles_ = 0;
   poses_seen_ = 0;
   statistics_ = {};
   failure_ = LoopFailure::None;
-  enable_requested_ = false;
   state_ = LoopState::BringingUp;
   return drivers::Status::Ok;
+}
+
+bool RobotLoop::any_driven(drivers::ArmPhase phase) const {
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (driven_[index(a)] && arms_[index(a)].phase() == phase) return true;
+  }
+  return false;
+}
+
+bool RobotLoop::all_driven(drivers::ArmPhase phase) const {
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (driven_[index(a)] && arms_[index(a)].phase() != phase) return false;
+  }
+  return true;
+}
+
+// Every arm that accepted the shutdown has reached Off.
+bool RobotLoop::all_off() const {
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (shutting_down_[index(a)] && arms_[index(a)].phase() != drivers::ArmPhase::Off) return false;
+  }
+  return true;
+}
+
+// Every driven arm toward Off (from Faulted straight there; otherwise in order). An arm still
+// bringing up refuses, as one that failed to: its drives never left pre-operational.
+void RobotLoop::shut_down_arms() {
+  bool any = false;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    shutting_down_[index(a)] = driven_[index(a)] && is_ok(arms_[index(a)].shutdown());
+    any = any || shutting_down_[index(a)];
+  }
+  state_ = any ? LoopState::ShuttingDown : LoopState::Done;
 }
 
 void RobotLoop::request_shutdown() {
@@ -62,12 +115,20 @@ void RobotLoop::request_shutdown() {
     stop_cycles_ = 0;  // leave operational at the next cycle
     return;
   }
-  state_ = is_ok(arm_.shutdown()) ? LoopState::ShuttingDown : LoopState::Done;
+  shut_down_arms();
 }
 
+// A fault on one arm quick-stops both: a synergistic task's other hand must not carry on alone.
 void RobotLoop::fail(LoopFailure failure) {
   if (failure_ == LoopFailure::None) failure_ = failure;
-  if (arm_.phase() == drivers::ArmPhase::Faulted || is_ok(arm_.quick_stop())) {
+  bool stopping = false;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (!driven_[index(a)]) continue;
+    drivers::ArmMaster& arm = arms_[index(a)];
+    const bool stops = arm.phase() == drivers::ArmPhase::Faulted || is_ok(arm.quick_stop());
+    stopping = stopping || stops;
+  }
+  if (stopping) {
     state_ = LoopState::Stopping;
     stop_cycles_ = kStopCycles;
     return;
@@ -75,17 +136,18 @@ void RobotLoop::fail(LoopFailure failure) {
   request_shutdown();
 }
 
-JointFeedback<double, curi::kArmJoints> RobotLoop::feedback() const {
+JointFeedback<double, curi::kArmJoints> RobotLoop::feedback(Arm a) const {
+  const drivers::ArmMaster& arm = arms_[index(a)];
   JointFeedback<double, curi::kArmJoints> measured;
-  measured.valid = arm_.joint_count() == curi::kArmJoints;
+  measured.valid = arm.joint_count() == curi::kArmJoints;
   for (std::size_t j = 0; measured.valid && j < curi::kArmJoints; ++j)
-    measured.position(static_cast<Eigen::Index>(j)) = arm_.joint(j).position;
+    measured.position(static_cast<Eigen::Index>(j)) = arm.joint(j).position;
   return measured;
 }
 
 void RobotLoop::read_leader(std::int64_t now_ns, CycleRecord& record) {
   drivers::CanFrame frame;
-  for (int n = 0; n < kMaxLeaderFramesPerCycle && is_ok(leader_bus_.receive(frame, 0)); ++n)
+  for (int n = 0; n < kMaxLeaderFramesPerCycle && is_ok(leader_bus_->receive(frame, 0)); ++n)
     (void)receiver_.accept(frame, now_ns);  // Ignored and Malformed are counted by the receiver
   const std::uint64_t poses = receiver_.counters().poses;
   record.leader_fresh = poses != poses_seen_;
@@ -93,10 +155,31 @@ void RobotLoop::read_leader(std::int64_t now_ns, CycleRecord& record) {
   record.leader = receiver_.latest().pose.position;
 }
 
+// Each arm is enabled once every driven arm is configured, so that none waits enabled for the
+// other's bring-up; control starts when all of them follow targets.
+void RobotLoop::bring_up() {
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    const drivers::ArmPhase phase = arms_[index(a)].phase();
+    if (driven_[index(a)] && phase != drivers::ArmPhase::Ready &&
+        phase != drivers::ArmPhase::Enabling && phase != drivers::ArmPhase::OperationEnabled) {
+      return;
+    }
+  }
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (driven_[index(a)] && !enable_requested_[index(a)] &&
+        arms_[index(a)].phase() == drivers::ArmPhase::Ready) {
+      enable_requested_[index(a)] = is_ok(arms_[index(a)].enable());
+    }
+  }
+  if (all_driven(drivers::ArmPhase::OperationEnabled)) state_ = LoopState::Controlling;
+}
+
 void RobotLoop::control(std::int64_t now_ns, CycleRecord& record) {
   CycleInput<double, curi::kArmJoints> input;
   input.now = 1e-9 * static_cast<double>(now_ns);
-  input.joints[index(follower_)] = feedback();
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (driven_[index(a)]) input.joints[index(a)] = feedback(a);
+  }
   if (!controller_.started()) {
     start_status_ = controller_.start(input);
     if (!is_ok(start_status_)) {
@@ -118,17 +201,35 @@ void RobotLoop::control(std::int64_t now_ns, CycleRecord& record) {
   const CycleOutput<double, 3, curi::kArmJoints> out = controller_.cycle(input);
   statistics_.add_status(out.status);
   statistics_.add_compute(out.compute_ns);
-  const ArmCommand<double, 3, curi::kArmJoints>& command = out.arm[index(follower_)];
   record.phase = out.phase;
   record.status = out.status;
   record.compute_ns = static_cast<std::uint32_t>(out.compute_ns);
-  for (std::size_t i = 0; i < 6; ++i)
-    record.reference[i] = command.reference(static_cast<Eigen::Index>(i));
-  for (std::size_t i = 0; i < 3; ++i)
-    record.commanded[i] = command.commanded(static_cast<Eigen::Index>(i));
-  for (std::size_t j = 0; j < curi::kArmJoints; ++j)
-    targets_[j] = command.joint_targets(static_cast<Eigen::Index>(j));
-  if (!is_ok(arm_.set_targets(targets_))) fail(LoopFailure::TargetsRefused);
+  bool refused = false;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (!driven_[index(a)]) continue;
+    const ArmCommand<double, 3, curi::kArmJoints>& command = out.arm[index(a)];
+    ArmRecord& arm = record.arm[index(a)];
+    for (std::size_t i = 0; i < 6; ++i)
+      arm.reference[i] = command.reference(static_cast<Eigen::Index>(i));
+    for (std::size_t i = 0; i < 3; ++i)
+      arm.commanded[i] = command.commanded(static_cast<Eigen::Index>(i));
+    for (std::size_t j = 0; j < curi::kArmJoints; ++j)
+      targets_[index(a)][j] = command.joint_targets(static_cast<Eigen::Index>(j));
+    refused = refused || !is_ok(arms_[index(a)].set_targets(targets_[index(a)]));
+  }
+  if (refused) fail(LoopFailure::TargetsRefused);
+}
+
+void RobotLoop::record_arms(CycleRecord& record) const {
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    if (!driven_[index(a)]) continue;
+    const drivers::ArmMaster& master = arms_[index(a)];
+    ArmRecord& arm = record.arm[index(a)];
+    arm.phase = master.phase();
+    for (std::size_t j = 0; j < master.joint_count() && j < curi::kArmJoints; ++j)
+      arm.measured[j] = master.joint(j).position;
+    arm.targets = record.status == CycleStatus::NotStarted ? arm.measured : targets_[index(a)];
+  }
 }
 
 void RobotLoop::cycle(std::int64_t now_ns) {
@@ -136,48 +237,39 @@ void RobotLoop::cycle(std::int64_t now_ns) {
   const std::int64_t begin = clock_();
   CycleRecord record;
   record.time_ns = now_ns;
-  read_leader(now_ns, record);
-  const drivers::ArmPhase phase = arm_.phase();
-  if (phase == drivers::ArmPhase::Faulted && state_ != LoopState::Stopping) {
+  if (leader_bus_ != nullptr) read_leader(now_ns, record);
+  if (any_driven(drivers::ArmPhase::Faulted) && state_ != LoopState::Stopping) {
     fail(LoopFailure::DriveFault);
-  } else if (phase == drivers::ArmPhase::BringUpFailed) {
+  } else if (any_driven(drivers::ArmPhase::BringUpFailed)) {
     if (failure_ == LoopFailure::None) failure_ = LoopFailure::BringUpFailed;
-    state_ = LoopState::Done;
+    request_shutdown();  // the other arm, if it came up
   }
   switch (state_) {
     case LoopState::BringingUp:
-      if (phase == drivers::ArmPhase::Ready && !enable_requested_)
-        enable_requested_ = is_ok(arm_.enable());
-      if (phase == drivers::ArmPhase::OperationEnabled) state_ = LoopState::Controlling;
+      bring_up();
       break;
     case LoopState::Controlling:
-      if (phase == drivers::ArmPhase::OperationEnabled) {
+      if (all_driven(drivers::ArmPhase::OperationEnabled)) {
         control(now_ns, record);
       } else {
         fail(LoopFailure::DriveFault);  // left operation without being asked to
       }
       break;
     case LoopState::Stopping:
-      if (stop_cycles_-- <= 0) {
-        (void)arm_.shutdown();  // from Faulted straight to Off; otherwise in order
-        state_ = arm_.phase() == drivers::ArmPhase::Off ? LoopState::Done : LoopState::ShuttingDown;
-      }
+      if (stop_cycles_-- <= 0) shut_down_arms();
       break;
     case LoopState::ShuttingDown:
     case LoopState::Done:
       break;
   }
-  if (state_ != LoopState::Done) (void)arm_.step(now_ns);  // its status shows in phase()
-  if (state_ == LoopState::ShuttingDown && arm_.phase() == drivers::ArmPhase::Off)
-    state_ = LoopState::Done;
+  if (state_ != LoopState::Done) {
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      if (driven_[index(a)]) (void)arms_[index(a)].step(now_ns);  // its status shows in phase()
+    }
+  }
+  if (state_ == LoopState::ShuttingDown && all_off()) state_ = LoopState::Done;
   ++cycles_;
-  record.arm_phase = arm_.phase();
-  for (std::size_t j = 0; j < arm_.joint_count() && j < curi::kArmJoints; ++j)
-    record.measured[j] = arm_.joint(j).position;
-  if (record.status == CycleStatus::NotStarted)
-    record.targets = record.measured;
-  else
-    record.targets = targets_;
+  record_arms(record);
   record.loop_ns = static_cast<std::uint32_t>(clock_() - begin);
   statistics_.add_loop(record.loop_ns);
   if (logged_ < log_.size()) {

@@ -5,14 +5,14 @@ namespace birp::runtime {
 RunAssessment assess_run(const RobotLoop& loop, StopCause cause) {
   if (loop.failure() != LoopFailure::None) return {RunOutcome::Failed, to_string(loop.failure())};
   if (cause == StopCause::BringUpTimeout) {
-    return {RunOutcome::Failed, "the arm did not come up in time"};
+    return {RunOutcome::Failed, "the drives did not come up in time"};
   }
   const LoopStatistics& statistics = loop.statistics();
   if (statistics.count(CycleStatus::Finished) > 0) return {RunOutcome::Finished, ""};
   if (statistics.samples() == 0 && cause == StopCause::Signal) {
     return {RunOutcome::NotFinished, "a signal stopped it before the arm was under control"};
   }
-  if (loop.leader().counters().poses == 0) {
+  if (loop.has_leader() && loop.leader().counters().poses == 0) {
     return {RunOutcome::NotFinished, "no pose ever arrived from the leader"};
   }
   switch (statistics.last_status()) {

@@ -1,6 +1,7 @@
 // birp-runtime end to end on vcan: birp-sim-arm as the follower arm, birp-leader streaming the
 // leader's motion that `birp generate` made for the model `birp fit` learnt from `birp synth`
-// demonstrations, candump -L as the independent witness of what went over the bus.
+// demonstrations, candump -L as the independent witness of what went over the bus; and both
+// arms carrying a box, each on a bus of its own.
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -17,6 +18,7 @@
 
 #include <birp/inverse_kinematics.hpp>
 
+#include "../support/box_carrying.hpp"
 #include "candump_recording.hpp"
 #include "child_process.hpp"
 #include "runtime_bus_check.hpp"
@@ -47,6 +49,30 @@ int run(const std::string& command) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
+// A vcan interface of this test's own (named after the process: two runs at once in host mode
+// must not share it), removed when the test ends.
+class ExtraVcan {
+ public:
+  ExtraVcan(const std::string& prefix, int mtu) : name_(prefix + std::to_string(getpid())) {
+    const std::string link = "ip link set dev " + name_;
+    made_ = run("ip link add dev " + name_ + " type vcan && " + link + " mtu " +
+                std::to_string(mtu) + " && " + link + " up") == 0;
+  }
+  ExtraVcan(const ExtraVcan&) = delete;
+  ExtraVcan& operator=(const ExtraVcan&) = delete;
+  ~ExtraVcan() {
+    if (made_) {
+      EXPECT_EQ(run("ip link delete dev " + name_), 0);
+    }
+  }
+  [[nodiscard]] bool made() const { return made_; }
+  [[nodiscard]] const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+  bool made_ = false;
+};
+
 std::vector<double> numbers(const std::string& line) {
   std::vector<double> values;
   std::stringstream fields(line);
@@ -72,11 +98,11 @@ std::string whole_file(const std::string& path) {
   return text.str();
 }
 
-// The runtime's CSV log as columns by name (numbers) and the text columns kept as text.
-struct RuntimeLog {
+// A CSV file (the runtime's log, demonstrations) as rows of columns by name, kept as text.
+struct CsvByName {
   std::vector<std::map<std::string, std::string>> rows;
 
-  explicit RuntimeLog(const std::string& path) {
+  explicit CsvByName(const std::string& path) {
     std::ifstream file(path);
     std::string line;
     std::getline(file, line);
@@ -112,13 +138,14 @@ class RuntimeOnVcan : public ::testing::Test {
     ASSERT_EQ(make_curi_chains({}, chains_), Status::Ok);
   }
 
-  // birp-sim-arm's --limits file: CURI's right-arm limits, the joints starting at q0.
-  static bool write_right_arm_limits(const std::string& path, const Vec<double, 7>& q0) {
+  // birp-sim-arm's --limits file: CURI's limits of arm a, the joints starting at q0.
+  static bool write_arm_limits(const std::string& path, Arm a, const Vec<double, 7>& q0) {
     std::ofstream file(path);
     file.precision(17);
     file << "min,max,max_velocity,initial\n";
     for (std::size_t j = 0; j < 7; ++j) {
-      const JointDescription& joint = curi::kRightArm[j];
+      const JointDescription& joint =
+          curi::arm_joints(a == Arm::Left ? curi::Side::Left : curi::Side::Right)[j];
       file << joint.lower << "," << joint.upper << "," << joint.velocity << ","
            << q0(static_cast<Eigen::Index>(j)) << "\n";
     }
@@ -156,13 +183,13 @@ class RuntimeOnVcan : public ::testing::Test {
                   " > /dev/null"),
               0);
     IkResult<double, 7> ik;
-    ASSERT_EQ(solve_ik(chains_[index(Arm::Right)], IkTarget<double>{{0.65, -0.25, 1.00}, {}, false},
+    ASSERT_EQ(solve_ik(chains_[index(Arm::Right)], IkTarget<double>::at({0.65, -0.25, 1.00}),
                        curi_ready_posture(Arm::Right), IkOptions<double, 7>{}, ik),
               Status::Ok);
     RigidTransform<double> start_pose;
     ASSERT_EQ(forward_kinematics(chains_[index(Arm::Right)], ik.q, start_pose), Status::Ok);
     start_right_ = vector_text(start_pose.translation);
-    ASSERT_TRUE(write_right_arm_limits(path("limits.csv"), ik.q));
+    ASSERT_TRUE(write_arm_limits(path("limits.csv"), Arm::Right, ik.q));
     ASSERT_EQ(run(birp + " generate " + model_ + " --task " + path("model.task.json") +
                   " --start-right " + start_right_ + " --end-left 0.80,0.02,1.06" +
                   " --mode leader-follower --leader left -o " + motion_ + " --leader-csv " +
@@ -195,16 +222,16 @@ class RuntimeOnVcan : public ::testing::Test {
   // to 1.07 s, which tripped a 1000 ms heartbeat timeout): their reactions are the drivers'
   // tests' subject; here a fault is an EMCY.
   void start_runtime(const std::vector<std::string>& extra) {
+    std::vector<std::string> argv{"--follower-bus", interface_, "--leader-bus",  interface_,
+                                  "--arm",          "right",    "--start-right", start_right_};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    launch_runtime(argv);
+  }
+
+  // birp-runtime on model_ with `options` and the runs' common settings, until it controls.
+  void launch_runtime(const std::vector<std::string>& options) {
     std::vector<std::string> argv{program(BIRP_RUNTIME_PATH, "birp-runtime"),
                                   model_,
-                                  "--follower-bus",
-                                  interface_,
-                                  "--leader-bus",
-                                  interface_,
-                                  "--arm",
-                                  "right",
-                                  "--start-right",
-                                  start_right_,
                                   "--log",
                                   log_,
                                   "--cycle-us",
@@ -218,7 +245,7 @@ class RuntimeOnVcan : public ::testing::Test {
                                   "--feedback-miss-limit",
                                   "250"};
     if (!BIRP_VCAN_RUNTIME_REALTIME) argv.emplace_back("--no-realtime");
-    argv.insert(argv.end(), extra.begin(), extra.end());
+    argv.insert(argv.end(), options.begin(), options.end());
     ASSERT_TRUE(runtime_.start(argv, out_));
     bool controlling = false;
     for (int i = 0; i < 3000 && !controlling && runtime_.running(); ++i) {
@@ -269,22 +296,30 @@ class RuntimeOnVcan : public ::testing::Test {
     EXPECT_EQ(sim_.stop(), 0);
     testing::stop_recording(candump_, bus_, recording_);
     std::printf("%s", whole_file(out_).c_str());
-    EXPECT_EQ(run("cp " + recording_ + " " + path("candump.log")), 0);  // for inspection
-    const RuntimeLog entries(log_);
+    return check_recording(recording_, "", "candump.log", fault_node);
+  }
+
+  // A recording against the targets the log has for the arm whose columns start with `prefix`
+  // (copied to the test's files as `kept` for inspection).
+  testing::RuntimeBusCheck check_recording(const std::string& recording, const std::string& prefix,
+                                           const std::string& kept, int fault_node = 0) {
+    EXPECT_EQ(run("cp " + recording + " " + path(kept)), 0);
+    const CsvByName entries(log_);
     std::vector<std::array<double, 7>> controlled;
     for (const auto& row : entries.rows) {
       const std::string& status = row.at("status");
-      if (row.at("arm_phase") != "operation enabled" || status == "not started") continue;
+      if (row.at(prefix + "arm_phase") != "operation enabled" || status == "not started") continue;
       std::array<double, 7>& q = controlled.emplace_back();
       for (std::size_t j = 0; j < 7; ++j)
-        q[j] = std::stod(row.at("target_q" + std::to_string(j + 1)));
+        q[j] = std::stod(row.at(prefix + "target_q" + std::to_string(j + 1)));
     }
     testing::RuntimeBusCheck check =
-        testing::check_runtime_recording(recording_, controlled, fault_node);
+        testing::check_runtime_recording(recording, controlled, fault_node);
     std::printf(
-        "bus check: %zu SYNCs, %zu with every drive enabled, %zu/%zu logged cycles "
+        "bus check%s%s: %zu SYNCs, %zu with every drive enabled, %zu/%zu logged cycles "
         "matched, %zu problems\n",
-        check.syncs, check.enabled_syncs, check.matched, check.logged, check.problems.size());
+        prefix.empty() ? "" : " of ", prefix.c_str(), check.syncs, check.enabled_syncs,
+        check.matched, check.logged, check.problems.size());
     for (std::size_t i = 0; i < check.problems.size() && i < 20; ++i)
       ADD_FAILURE() << check.problems[i];
     return check;
@@ -313,8 +348,8 @@ class RuntimeFollowsOnVcan : public RuntimeOnVcan,
 
 TEST_P(RuntimeFollowsOnVcan, FromBringUpToShutdownWitnessedByCandump) {
   const bool fd = GetParam() == LeaderFormat::Fd;
-  prepare_pouring();
-  start_bus();
+  ASSERT_NO_FATAL_FAILURE(prepare_pouring());
+  ASSERT_NO_FATAL_FAILURE(start_bus());
   // Until the motion is finished: the phase advances one period per cycle (a late SYNC delays
   // the drives' targets, it does not make them jump), so an emulated machine's overruns stretch
   // the motion in wall-clock time (its 5.5 s of cycles, settling included, took 10 s sanitized
@@ -344,11 +379,12 @@ TEST_P(RuntimeFollowsOnVcan, FromBringUpToShutdownWitnessedByCandump) {
   }
 
   // The runtime's log: brought up, tracked to the end of the phase, shut down.
-  const RuntimeLog entries(log_);
+  const CsvByName entries(log_);
   ASSERT_GT(entries.rows.size(), 100U);
   EXPECT_GT(entries.count("arm_phase", "ready"), 0U);
   EXPECT_GT(entries.count("status", "tracking"), 100U);
   EXPECT_GT(entries.count("status", "finished"), 0U) << "the phase never completed";
+  ASSERT_FALSE(entries.rows.empty());
   EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
   EXPECT_EQ(entries.count("status", "holding: non-finite value"), 0U);
 
@@ -394,8 +430,8 @@ INSTANTIATE_TEST_SUITE_P(LeaderFormats, RuntimeFollowsOnVcan,
 
 // Ended in order but the task not done: a distinct status (3) and the reason.
 TEST_F(RuntimeOnVcan, ARunThatNeverHearsItsLeaderIsNotFinished) {
-  prepare_pouring();
-  start_bus();
+  ASSERT_NO_FATAL_FAILURE(prepare_pouring());
+  ASSERT_NO_FATAL_FAILURE(start_bus());
   start_runtime({"--duration", "3"});
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 3) << whole_file(out_);
   (void)stop_and_check_bus();
@@ -403,11 +439,11 @@ TEST_F(RuntimeOnVcan, ARunThatNeverHearsItsLeaderIsNotFinished) {
   EXPECT_NE(said.find("summary: not finished: no pose ever arrived from the leader"),
             std::string::npos)
       << said;
-  EXPECT_EQ(RuntimeLog(log_).count("status", "tracking"), 0U);
+  EXPECT_EQ(CsvByName(log_).count("status", "tracking"), 0U);
 }
 
 TEST_F(RuntimeOnVcan, ARunEndingOnAStaleLeaderIsNotFinished) {
-  prepare_pouring();
+  ASSERT_NO_FATAL_FAILURE(prepare_pouring());
   // The leader's first second only: then it falls silent, mid-motion.
   const std::string short_leader = path("leader-short.csv");
   {
@@ -417,7 +453,7 @@ TEST_F(RuntimeOnVcan, ARunEndingOnAStaleLeaderIsNotFinished) {
     for (int n = 0; n <= 100 && std::getline(full, line); ++n)
       cut << line << "\n";
   }
-  start_bus();
+  ASSERT_NO_FATAL_FAILURE(start_bus());
   // Long enough that a slow start of birp-leader under emulation still leaves it 1 s of poses
   // and the runtime a stale stretch after them.
   start_runtime({"--duration", "15"});
@@ -429,15 +465,15 @@ TEST_F(RuntimeOnVcan, ARunEndingOnAStaleLeaderIsNotFinished) {
       said.find("summary: not finished: it ended holding: the leader's stream had gone stale"),
       std::string::npos)
       << said;
-  const RuntimeLog entries(log_);
+  const CsvByName entries(log_);
   EXPECT_GT(entries.count("status", "tracking"), 0U);
   EXPECT_GT(entries.count("status", "holding: leader stale"), 0U);
   EXPECT_EQ(entries.count("status", "finished"), 0U);
 }
 
 TEST_F(RuntimeOnVcan, SigtermShutsTheArmDownInOrder) {
-  prepare_pouring();
-  start_bus();
+  ASSERT_NO_FATAL_FAILURE(prepare_pouring());
+  ASSERT_NO_FATAL_FAILURE(start_bus());
   start_runtime_and_leader({});  // no --duration: until a signal
   drivers::sleep_until_ns(drivers::monotonic_now_ns() + 1'500'000'000);
   ASSERT_TRUE(runtime_.running()) << whole_file(out_);
@@ -447,21 +483,23 @@ TEST_F(RuntimeOnVcan, SigtermShutsTheArmDownInOrder) {
   EXPECT_NE(
       whole_file(out_).find("summary: not finished: a signal stopped it before the motion was"),
       std::string::npos);
-  const RuntimeLog entries(log_);
+  const CsvByName entries(log_);
   EXPECT_GT(entries.count("status", "tracking"), 0U);
+  ASSERT_FALSE(entries.rows.empty());
   EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
 }
 
 TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZero) {
-  prepare_pouring();
+  ASSERT_NO_FATAL_FAILURE(prepare_pouring());
   start_bus({"--fault", "emcy:4@300"});  // joint 4 raises EMCY 300 SYNCs into operation
   start_runtime_and_leader({"--duration", "30"});
   EXPECT_EQ(runtime_.wait(std::chrono::seconds(90)), 1) << whole_file(out_);
   (void)stop_and_check_bus(4);
   const std::string said = whole_file(out_);
   EXPECT_NE(said.find("FAILED: drive fault (emergency at joint 4)"), std::string::npos) << said;
-  const RuntimeLog entries(log_);
+  const CsvByName entries(log_);
   EXPECT_GT(entries.count("arm_phase", "faulted"), 0U);
+  ASSERT_FALSE(entries.rows.empty());
   EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
 }
 
@@ -471,14 +509,10 @@ TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZer
 // interface that cannot carry FD frames (a second vcan with the classic MTU), a directory or a
 // never-ending device as the model.
 TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
-  // Named after this process (two runs at once in host mode must not share it), removed after.
-  const std::string classic_interface = "birpc" + std::to_string(getpid());
-  const std::string link = "ip link set dev " + classic_interface;
-  ASSERT_EQ(run("ip link add dev " + classic_interface + " type vcan && " + link + " mtu 16 && " +
-                link + " up"),
-            0)
-      << "cannot make the classic vcan interface " << classic_interface
-      << " (needs root: in the VM, or on a host with vcan)";
+  const ExtraVcan classic("birpc", 16);
+  ASSERT_TRUE(classic.made()) << "cannot make the classic vcan interface " << classic.name()
+                              << " (needs root: in the VM, or on a host with vcan)";
+  const std::string& classic_interface = classic.name();
   std::string blob = whole_file(std::string(BIRP_VCAN_SOURCE_DIR) + "/../golden/model_v1_d3.birp");
   ASSERT_GT(blob.size(), 100U);
   const std::string good = path("golden.birp");
@@ -527,7 +561,175 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
       EXPECT_TRUE(testing::is_marker_line(line)) << "a frame was sent: " << line;
     EXPECT_GT(lines, 0U);
   }
-  EXPECT_EQ(run("ip link delete dev " + classic_interface), 0);
+}
+
+// The demonstrations `birp synth box` wrote, one per demo id, and the mean of what each shows at
+// its first and last sample: the box's poses there and the hands' starts.
+struct BoxDemonstrations {
+  std::vector<testing::CarryDemonstration> demos;
+  // (Eigen's fixed-size values are not zeroed by {}.)
+  std::array<Vec<double, 3>, 2> box_position{Vec<double, 3>::Zero(), Vec<double, 3>::Zero()};
+  std::array<Eigen::Quaterniond, 2> box_orientation{};  // picked up, placed
+  std::array<Vec<double, 3>, 2> hand_start{Vec<double, 3>::Zero(), Vec<double, 3>::Zero()};
+
+  explicit BoxDemonstrations(const std::string& path) {
+    const CsvByName table(path);
+    std::string id;
+    for (const auto& row : table.rows) {
+      if (row.at("demo") != id) demos.emplace_back();
+      id = row.at("demo");
+      testing::CarryDemonstration& d = demos.back();
+      const auto vec = [&](const std::string& name) {
+        return Eigen::Vector3d(std::stod(row.at(name + "_x")), std::stod(row.at(name + "_y")),
+                               std::stod(row.at(name + "_z")));
+      };
+      d.box.push_back(vec("box"));
+      d.box_orientation.emplace_back(std::stod(row.at("box_qw")), std::stod(row.at("box_qx")),
+                                     std::stod(row.at("box_qy")), std::stod(row.at("box_qz")));
+      d.hand[0].push_back(vec("left"));
+      d.hand[1].push_back(vec("right"));
+    }
+    std::array<Eigen::Vector4d, 2> q_sum{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
+    for (const testing::CarryDemonstration& d : demos) {
+      const std::array<std::size_t, 2> at{0, d.box.size() - 1};
+      for (std::size_t e = 0; e < 2; ++e) {
+        box_position[e] += d.box[at[e]] / static_cast<double>(demos.size());
+        const Eigen::Vector4d q = d.box_orientation[at[e]].coeffs();
+        q_sum[e] += q.dot(q_sum[e]) < 0.0 ? Eigen::Vector4d(-q) : q;  // q and -q: one turn
+      }
+      for (std::size_t h = 0; h < 2; ++h)
+        hand_start[h] += d.hand[h].front() / static_cast<double>(demos.size());
+    }
+    for (std::size_t e = 0; e < 2; ++e)
+      box_orientation[e].coeffs() = q_sum[e].normalized();
+  }
+};
+
+std::string object_text(const Vec<double, 3>& p, const Eigen::Quaterniond& q) {
+  std::ostringstream text;
+  text.precision(17);
+  text << vector_text(p) << "," << q.x() << "," << q.y() << "," << q.z() << "," << q.w();
+  return text.str();
+}
+
+// The paper's box carrying on the robot: `birp synth box` -> `birp fit` (synergistic, the
+// relative frames) with the box picked up and placed 7 cm from where the demonstrations had it;
+// birp-runtime commanding both arms, each on its own vcan with its own simulated CURI arm and
+// candump. The hands' positions are the drives' reported joints through CURI's kinematics.
+TEST_F(RuntimeOnVcan, BothArmsCarryAMovedBoxEachOnItsOwnBus) {
+  const ExtraVcan right_interface("birpr", 16);
+  ASSERT_TRUE(right_interface.made()) << "cannot make a second vcan interface (needs root)";
+  drivers::SocketCanBus right_bus;
+  ASSERT_EQ(right_bus.open(right_interface.name().c_str(), {}), drivers::Status::Ok);
+  const std::string birp = program(BIRP_CLI_PATH, "birp");
+  const std::string demos_path = path("box.csv");
+  model_ = path("box.birp");
+  ASSERT_EQ(run(birp + " synth box --demos 6 -o " + demos_path + " > /dev/null"), 0);
+  ASSERT_EQ(run(birp + " fit " + demos_path + " -o " + model_ +
+                " --coordination repr --frames start,box,box@end > /dev/null"),
+            0);
+  const BoxDemonstrations demos(demos_path);
+  const testing::DemonstratedCarry demonstrated = testing::demonstrated_carry(demos.demos);
+  const Vec<double, 3> moved(0.03, 0.06, 0.02);
+  std::vector<std::string> options{"--mode",   "synergistic", "--left-bus",
+                                   interface_, "--right-bus", right_interface.name()};
+  for (std::size_t e = 0; e < 2; ++e) {
+    options.emplace_back("--object");
+    options.push_back(object_text(demos.box_position[e] + moved, demos.box_orientation[e]));
+  }
+  // Each arm starts where IK from the ready posture puts the demonstrations' mean start.
+  std::array<drivers::SocketCanBus*, 2> buses{&bus_, &right_bus};
+  std::array<std::string, 2> interfaces{interface_, right_interface.name()};
+  std::array<ChildProcess, 2> candumps;
+  std::array<ChildProcess, 2> sims;
+  std::array<std::string, 2> recordings;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    const std::size_t i = index(a);
+    const std::string side = a == Arm::Left ? "left" : "right";
+    IkResult<double, 7> ik;
+    ASSERT_EQ(solve_ik(chains_[i], IkTarget<double>::at(demos.hand_start[i]), curi_ready_posture(a),
+                       IkOptions<double, 7>{}, ik),
+              Status::Ok);
+    RigidTransform<double> start;
+    ASSERT_EQ(forward_kinematics(chains_[i], ik.q, start), Status::Ok);
+    options.insert(options.end(), {"--start-" + side, vector_text(start.translation)});
+    ASSERT_TRUE(write_arm_limits(path(side + "-limits.csv"), a, ik.q));
+    recordings[i] = testing::local_path("runtime-" + side + ".candump.log");
+    testing::start_recording(candumps[i], *buses[i], interfaces[i], recordings[i]);
+    ASSERT_TRUE(testing::start_simulated_arm(sims[i], *buses[i], interfaces[i],
+                                             path(side + "-limits.csv"), {},
+                                             path(side + "-sim.log")));
+  }
+  options.insert(options.end(), {"--until-finished", "--duration", std::to_string(kControlCapS)});
+  launch_runtime(options);
+  EXPECT_EQ(runtime_.wait(std::chrono::seconds(kControlCapS + 60)), 0) << whole_file(out_);
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    EXPECT_EQ(sims[index(a)].stop(), 0);
+    testing::stop_recording(candumps[index(a)], *buses[index(a)], recordings[index(a)]);
+  }
+  const std::string said = whole_file(out_);
+  std::printf("%s", said.c_str());
+  EXPECT_NE(said.find("summary: finished"), std::string::npos) << said;
+  for (const Arm a : {Arm::Left, Arm::Right}) {
+    const std::string side = a == Arm::Left ? "left" : "right";
+    EXPECT_NE(said.find("drives of the " + side + " arm on " + interfaces[index(a)] +
+                        ": 7 in operation enabled, cyclic synchronous position, nodes 1, 2, 3, "
+                        "4, 5, 6, 7"),
+              std::string::npos)
+        << said;
+    // Each bus, independently: bring-up, every controlled cycle's targets, orderly shutdown.
+    (void)check_recording(recordings[index(a)], side + "_", side + ".candump.log");
+  }
+
+  // Where the hands were: the drives' reported joints, cycle by cycle.
+  const CsvByName entries(log_);
+  ASSERT_GT(entries.rows.size(), 100U);
+  EXPECT_EQ(entries.count("status", "holding: non-finite value"), 0U);
+  testing::WidthDeviation carried;
+  std::array<double, 2> pick_error{-1.0, -1.0};
+  std::array<double, 2> place_error{-1.0, -1.0};
+  for (const auto& row : entries.rows) {
+    if (row.at("status") != "tracking" && row.at("status") != "finished") continue;
+    const double phase = std::stod(row.at("phase"));
+    std::array<Vec<double, 3>, 2> hand;
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      const std::string prefix = a == Arm::Left ? "left_" : "right_";
+      Vec<double, 7> q;
+      for (int j = 0; j < 7; ++j)
+        q[j] = std::stod(row.at(prefix + "measured_q" + std::to_string(j + 1)));
+      RigidTransform<double> pose;
+      ASSERT_EQ(forward_kinematics(chains_[index(a)], q, pose), Status::Ok);
+      hand[index(a)] = pose.translation;
+    }
+    for (std::size_t h = 0; h < 2; ++h) {
+      if (pick_error[h] < 0.0 && phase >= demonstrated.lifted) {
+        pick_error[h] = (hand[h] - demonstrated.hold(h, demos.box_position[0] + moved,
+                                                     demos.box_orientation[0]))
+                            .norm();
+      }
+      if (place_error[h] < 0.0 && phase >= demonstrated.placed) {
+        place_error[h] = (hand[h] - demonstrated.hold(h, demos.box_position[1] + moved,
+                                                      demos.box_orientation[1]))
+                             .norm();
+      }
+    }
+    if (phase >= demonstrated.lifted && phase <= demonstrated.placed)
+      carried.add((hand[0] - hand[1]).norm() - demonstrated.width);
+  }
+  std::printf(
+      "box carried (phases %.3f-%.3f, %zu cycles): the hands' distance - the demonstrated %.4f "
+      "m: rms %.4f m, max %.4f m; the hands from their holds on the moved box: lifted %.4f, "
+      "%.4f m, placed %.4f, %.4f m\n",
+      demonstrated.lifted, demonstrated.placed, carried.samples, demonstrated.width, carried.rms(),
+      carried.max, pick_error[0], pick_error[1], place_error[0], place_error[1]);
+  EXPECT_GT(carried.samples, 50U);
+  EXPECT_LT(carried.max, 0.01);
+  for (std::size_t h = 0; h < 2; ++h) {
+    EXPECT_GE(pick_error[h], 0.0) << "the box was never lifted";
+    EXPECT_LT(pick_error[h], 0.02) << h;
+    EXPECT_GE(place_error[h], 0.0) << "the box was never placed";
+    EXPECT_LT(place_error[h], 0.02) << h;
+  }
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ enum class StopCause : std::uint8_t {
   Signal,         // SIGINT / SIGTERM
   Duration,       // the requested duration of control elapsed
   Finished,       // asked to stop once the motion was finished
-  BringUpTimeout  // the arm did not come up in time
+  BringUpTimeout  // the drives did not come up in time
 };
 
 enum class RunOutcome : std::uint8_t {

@@ -98,8 +98,16 @@ struct LoopRig {
 
   // Started on the default leader set and brought up until it controls (no leader yet).
   [[nodiscard]] bool start_controlling() {
-    return is_ok(loop.start(config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, log, g_now)) &&
-           run_until(LoopState::Controlling, 2000, false);
+    return is_ok(loop.start(setup(), g_now)) && run_until(LoopState::Controlling, 2000, false);
+  }
+
+  // The fixture's follower (the left arm) on the default leader set, logged.
+  [[nodiscard]] LoopSetup setup(std::uint32_t leader_base_id = drivers::kLeaderPoseDefaultBaseId) {
+    LoopSetup s;
+    s.arm[index(Arm::Left)] = config;
+    s.leader_base_id = leader_base_id;
+    s.log = log;
+    return s;
   }
 
   bool run_until(LoopState state, int max_cycles, bool with_leader) {

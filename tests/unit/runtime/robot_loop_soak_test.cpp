@@ -425,7 +425,7 @@ TEST(RobotLoopSoak, ARandomlyMovingSometimesFaultyLeaderNeitherAllocatesNorLeave
 
   auto rig = std::make_unique<LoopRig>(LoopRig::arm_at_ready(), loop_clock_ns);
   rig->fixture.controller->set_clock(controller_clock_ns);
-  ASSERT_TRUE(rig->start_controlling()) << drivers::to_string(rig->loop.arm().phase());
+  ASSERT_TRUE(rig->start_controlling()) << drivers::to_string(rig->loop.arm(Arm::Left).phase());
 
   // What every target must keep to: the arm's joint limits less the controller's margin, and a
   // step per cycle of at most the velocity scale x the joint's velocity limit x the period. A
@@ -554,7 +554,7 @@ TEST(RobotLoopSoak, ARandomlyMovingSometimesFaultyLeaderNeitherAllocatesNorLeave
       have_previous = true;
     }
     for (std::size_t j = 0; j < kJoints; ++j) {
-      const double q = rig->loop.arm().joint(j).position;
+      const double q = rig->loop.arm(Arm::Left).joint(j).position;
       const double tolerance = 2.0 * joints[j].resolution;
       const double lower = joints[j].lower + margin - tolerance;
       const double upper = joints[j].upper - margin + tolerance;
@@ -607,23 +607,24 @@ TEST(RobotLoopSoak, ARandomlyMovingSometimesFaultyLeaderNeitherAllocatesNorLeave
     // The log while it lasts: every value finite, the targets the ones sent.
     if (rig->loop.logged() == logged + 1) {
       const CycleRecord& record = rig->log[logged];
+      const ArmRecord& follower = record.arm[index(Arm::Left)];
       ++logged_checked;
       bool finite = std::isfinite(record.phase);
       for (const double x : record.leader)
         finite = finite && std::isfinite(x);
-      for (const double x : record.reference)
+      for (const double x : follower.reference)
         finite = finite && std::isfinite(x);
-      for (const double x : record.commanded)
+      for (const double x : follower.commanded)
         finite = finite && std::isfinite(x);
-      for (const double x : record.targets)
+      for (const double x : follower.targets)
         finite = finite && std::isfinite(x);
-      for (const double x : record.measured)
+      for (const double x : follower.measured)
         finite = finite && std::isfinite(x);
       if (!finite) log_non_finite.fail(k);
       if (record.status != status) log_status.fail(k, -1, static_cast<double>(record.status));
       for (std::size_t j = 0; j < kJoints && wire.seen == (1U << kJoints) - 1U; ++j) {
-        if (!(std::abs(record.targets[j] - wire.targets[j]) <= 1.5 * joints[j].resolution))
-          log_not_wire.fail(k, static_cast<int>(j), record.targets[j], wire.targets[j]);
+        if (!(std::abs(follower.targets[j] - wire.targets[j]) <= 1.5 * joints[j].resolution))
+          log_not_wire.fail(k, static_cast<int>(j), follower.targets[j], wire.targets[j]);
       }
     }
   }
@@ -633,7 +634,7 @@ TEST(RobotLoopSoak, ARandomlyMovingSometimesFaultyLeaderNeitherAllocatesNorLeave
   const std::array<double, kJoints> last_targets = wire.targets;
   std::array<double, kJoints> last_measured{};
   for (std::size_t j = 0; j < kJoints; ++j)
-    last_measured[j] = rig->loop.arm().joint(j).position;
+    last_measured[j] = rig->loop.arm(Arm::Left).joint(j).position;
   // The orderly end, still inside the scope: the shutdown's cycles do not allocate either.
   rig->loop.request_shutdown();
   const bool shut_down = rig->run_until(LoopState::Done, 500, false);
@@ -692,7 +693,7 @@ TEST(RobotLoopSoak, ARandomlyMovingSometimesFaultyLeaderNeitherAllocatesNorLeave
   // The orderly end.
   EXPECT_TRUE(shut_down) << to_string(rig->loop.state());
   EXPECT_EQ(rig->loop.failure(), LoopFailure::None) << to_string(rig->loop.failure());
-  EXPECT_EQ(rig->loop.arm().phase(), drivers::ArmPhase::Off);
+  EXPECT_EQ(rig->loop.arm(Arm::Left).phase(), drivers::ArmPhase::Off);
   // The drives followed: where the joints ended is where they were sent, to a cycle's step.
   for (std::size_t j = 0; j < kJoints; ++j)
     EXPECT_NEAR(last_measured[j], last_targets[j], 0.01) << "joint " << j + 1;

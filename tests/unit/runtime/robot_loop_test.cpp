@@ -17,11 +17,9 @@ using testing::LoopRig;
 
 TEST(RobotLoop, BringsUpControlsAndShutsDownWithoutAllocatingInTheCycle) {
   auto rig = std::make_unique<LoopRig>();
-  ASSERT_EQ(
-      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
-      drivers::Status::Ok);
+  ASSERT_EQ(rig->loop.start(rig->setup(), g_now), drivers::Status::Ok);
   ASSERT_TRUE(rig->run_until(LoopState::Controlling, 2000, false))
-      << to_string(rig->loop.arm().phase());
+      << to_string(rig->loop.arm(Arm::Left).phase());
   constexpr int kCycles = 5000;
   const birp::testing::AllocationScope scope;
   for (int k = 0; k < kCycles; ++k)
@@ -33,13 +31,13 @@ TEST(RobotLoop, BringsUpControlsAndShutsDownWithoutAllocatingInTheCycle) {
   EXPECT_GT(st.count(CycleStatus::Tracking) + st.count(CycleStatus::Finished), kCycles / 2U);
   EXPECT_GT(rig->loop.leader().counters().poses, kCycles / 10U);
   // The drives followed: the last targets sent are where the joints are, to the per-cycle step.
-  const CycleRecord& last = rig->log[rig->loop.logged() - 1];
+  const ArmRecord& last = rig->log[rig->loop.logged() - 1].arm[index(Arm::Left)];
   for (std::size_t j = 0; j < 7; ++j)
     EXPECT_NEAR(last.measured[j], last.targets[j], 0.01) << "joint " << j + 1;
   rig->loop.request_shutdown();
   ASSERT_TRUE(rig->run_until(LoopState::Done, 500, true));
   EXPECT_EQ(rig->loop.failure(), LoopFailure::None);
-  EXPECT_EQ(rig->loop.arm().phase(), ArmPhase::Off);
+  EXPECT_EQ(rig->loop.arm(Arm::Left).phase(), ArmPhase::Off);
   EXPECT_EQ(rig->loop.logged(), rig->loop.cycles());
 }
 
@@ -47,13 +45,11 @@ TEST(RobotLoop, ADriveFaultIsReportedAndTheArmLeftInOrder) {
   drivers::SimulatedArmConfig sim = LoopRig::arm_at_ready();
   sim.faults[3] = {drivers::InjectedFault::Emergency, 300};
   auto rig = std::make_unique<LoopRig>(sim);
-  ASSERT_EQ(
-      rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId, rig->log, g_now),
-      drivers::Status::Ok);
+  ASSERT_EQ(rig->loop.start(rig->setup(), g_now), drivers::Status::Ok);
   ASSERT_TRUE(rig->run_until(LoopState::Done, 5000, true)) << to_string(rig->loop.state());
   EXPECT_EQ(rig->loop.failure(), LoopFailure::DriveFault);
-  EXPECT_EQ(rig->loop.arm().fault().joint, 3);
-  EXPECT_EQ(rig->loop.arm().phase(), ArmPhase::Off);
+  EXPECT_EQ(rig->loop.arm(Arm::Left).fault().joint, 3);
+  EXPECT_EQ(rig->loop.arm(Arm::Left).phase(), ArmPhase::Off);
   EXPECT_GT(rig->loop.statistics().samples(), 0U);  // it was controlling when the drive failed
   const RunAssessment failed = assess_run(rig->loop, StopCause::None);
   EXPECT_EQ(failed.outcome, RunOutcome::Failed);
@@ -62,9 +58,9 @@ TEST(RobotLoop, ADriveFaultIsReportedAndTheArmLeftInOrder) {
 
 TEST(RobotLoop, TheLogStopsAtItsCapacityAndCountsTheRest) {
   auto rig = std::make_unique<LoopRig>();
-  ASSERT_EQ(rig->loop.start(rig->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId,
-                            std::span(rig->log).first(10), g_now),
-            drivers::Status::Ok);
+  LoopSetup setup = rig->setup();
+  setup.log = std::span(rig->log).first(10);
+  ASSERT_EQ(rig->loop.start(setup, g_now), drivers::Status::Ok);
   for (int k = 0; k < 25; ++k)
     rig->cycle(false);
   EXPECT_EQ(rig->loop.logged(), 10U);
@@ -73,8 +69,7 @@ TEST(RobotLoop, TheLogStopsAtItsCapacityAndCountsTheRest) {
 
 TEST(RobotLoop, RefusesALeaderBaseThatIsNotAFourIdentifierBlock) {
   auto rig = std::make_unique<LoopRig>();
-  EXPECT_EQ(rig->loop.start(rig->config, Arm::Left, 0x681, rig->log, g_now),
-            drivers::Status::InvalidArgument);
+  EXPECT_EQ(rig->loop.start(rig->setup(0x681), g_now), drivers::Status::InvalidArgument);
   EXPECT_EQ(rig->loop.state(), LoopState::Done);
 }
 
@@ -92,9 +87,7 @@ TEST(RobotLoop, ARunWithoutItsLeaderIsNotFinished) {
   EXPECT_STREQ(silent.reason, "no pose ever arrived from the leader");
   // Stopped before the controller ever ran: the bring-up, not the leader, is what it says.
   auto early = std::make_unique<LoopRig>();
-  ASSERT_EQ(early->loop.start(early->config, Arm::Left, drivers::kLeaderPoseDefaultBaseId,
-                              early->log, g_now),
-            drivers::Status::Ok);
+  ASSERT_EQ(early->loop.start(early->setup(), g_now), drivers::Status::Ok);
   early->cycle(false);
   EXPECT_STREQ(assess_run(early->loop, StopCause::Signal).reason,
                "a signal stopped it before the arm was under control");

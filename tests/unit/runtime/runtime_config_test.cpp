@@ -48,6 +48,7 @@ TEST(RuntimeConfig, TheShippedFileHoldsTheBuiltInDefaults) {
   ASSERT_TRUE(read_runtime_config(BIRP_DEFAULT_RUNTIME_CONFIG, o, error)) << error;
   const RuntimeOptions defaults;
   EXPECT_EQ(o.model, "/etc/birp/model.birp");
+  EXPECT_EQ(o.mode, defaults.mode);
   EXPECT_EQ(o.follower, Arm::Right);
   EXPECT_EQ(o.follower_bus, "can0");
   EXPECT_EQ(o.leader_bus, "can1");
@@ -338,6 +339,44 @@ TEST(RuntimeOptions, BadCommandLinesAreRefusedNamingTheOption) {
   EXPECT_FALSE(hex.realtime);
 }
 
+// Leader-follower takes a follower's bus, a leader's and an arm; synergistic a bus per arm. A
+// setting of the other mode would be ignored: it is refused instead.
+TEST(RuntimeOptions, EachModeTakesItsOwnBusesAndRefusesTheOthers) {
+  const std::vector<std::string> both{"m.birp", "--mode",      "synergistic", "--left-bus",
+                                      "can0",   "--right-bus", "can1"};
+  RuntimeOptions o;
+  ASSERT_EQ(parse(both, o), ParseResult::Run);
+  EXPECT_EQ(o.mode, ControlMode::Synergistic);
+  EXPECT_EQ(o.arm_bus[index(Arm::Left)], "can0");
+  EXPECT_EQ(o.arm_bus[index(Arm::Right)], "can1");
+  EXPECT_FALSE(o.follower.has_value());
+  const std::vector<std::vector<std::string>> bad{
+      {"m.birp", "--mode", "synergistic", "--left-bus", "can0", "--right-bus", "can0"},
+      {"m.birp", "--mode", "synergistic", "--left-bus", "can0"},
+      {"m.birp", "--mode", "synergistic", "--left-bus", "can0", "--right-bus", "can1", "--arm",
+       "left"},
+      {"m.birp", "--mode", "synergistic", "--left-bus", "can0", "--right-bus", "can1",
+       "--leader-bus", "can2"},
+      {"m.birp", "--follower-bus", "can0", "--leader-bus", "can1", "--arm", "left", "--left-bus",
+       "can2"},
+      {"m.birp", "--mode", "tracking", "--left-bus", "can0", "--right-bus", "can1"}};
+  for (const std::vector<std::string>& args : bad) {
+    RuntimeOptions r;
+    EXPECT_EQ(parse(args, r), ParseResult::BadInput) << args.size();
+  }
+  const TempDir dir;
+  const std::string config = write(dir, "two.toml",
+                                   "model = \"m.birp\"\nmode = \"synergistic\"\n"
+                                   "left_bus = \"can0\"\nright_bus = \"can1\"\n");
+  RuntimeOptions filed;
+  ASSERT_EQ(parse({"--config", config}, filed), ParseResult::Run);
+  EXPECT_EQ(filed.mode, ControlMode::Synergistic);
+  EXPECT_EQ(filed.arm_bus[index(Arm::Right)], "can1");
+  const std::string wrong = write(dir, "wrong.toml", "mode = \"both\"\n");
+  RuntimeOptions refused;
+  EXPECT_EQ(parse({"--config", wrong}, refused), ParseResult::BadInput);
+}
+
 // The program refuses a bad configuration before it touches a bus: the interfaces named here do
 // not exist, so getting past the check would end in another error.
 TEST(RuntimeOptions, TheProgramRefusesABadConfigurationBeforeTheBus) {
@@ -380,6 +419,16 @@ TEST(RuntimeOptions, TheProgramRefusesABadConfigurationBeforeTheBus) {
   EXPECT_NE(read(out).find("the model uses this frame: give --start-left"), std::string::npos)
       << read(out);
   EXPECT_EQ(run("--config '" + buses + "' --task '" + task + "' --check"), 0) << read(out);
+  // Both arms: every frame either arm's model uses (the right arm's object), each bus's load.
+  const std::string synergistic =
+      "'" + std::string(BIRP_GOLDEN_DIR) +
+      "/model_v1_d3.birp' --mode synergistic --left-bus nosuchcan0 --right-bus nosuchcan1 "
+      "--coordination relative-frames --task '" +
+      task + "'";
+  EXPECT_EQ(run(synergistic + " --check"), 2);
+  EXPECT_NE(read(out).find("the model uses object 1: give 2 --object frames"), std::string::npos)
+      << read(out);
+  EXPECT_EQ(run(synergistic + " --object 0.7,0,1 --object 0.7,0,1 --check"), 0) << read(out);
   const std::string bad = write(dir, "bad.toml", "[drives]\nheartbeat_ms = 100\n");
   EXPECT_EQ(run("--config '" + bad + "'"), 2);
   EXPECT_NE(read(out).find(bad + ":1:2: drives: unknown key"), std::string::npos) << read(out);
