@@ -238,6 +238,9 @@ class Controller {
               out.arm[index(a)].reference, refreshed, config_.refactorize_every_cycle))) {
         return CycleStatus::HoldingNonFinite;
       }
+      if (config_.mode == ControlMode::Synergistic && !is_ok(planner_[index(a)].roll_out_plan())) {
+        return CycleStatus::HoldingNonFinite;
+      }
       out.events.quadratic_refreshed = out.events.quadratic_refreshed || refreshed;
       State x = period_.A * state_[index(a)] + period_.B * acceleration;
       limit_speed(x);

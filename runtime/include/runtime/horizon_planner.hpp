@@ -23,10 +23,9 @@ namespace birp::runtime {
 // windows are factorised in the background, a few Riccati steps per cycle, the window at g + 2
 // while the phase is between g and g + 1. Every cycle recomputes only the blend and the linear
 // terms, from references at the knots' phases, each with the relative frame given for it (the
-// leader predicted, or the other arm's own plan). Each plan is rolled out over the window, so
-// that the other arm can take it as its relative frame. force_refactorize instead factorises the
-// window at the knots' own precisions (the worst case). The first windows are factorised by
-// prime(), outside the cycle.
+// leader predicted, or the other arm's own plan: roll_out_plan() makes it). force_refactorize
+// instead factorises the window at the knots' own precisions (the worst case). The first windows
+// are factorised by prime(), outside the cycle.
 template <typename S, int K, int P, int N>
 class HorizonPlanner {
  public:
@@ -124,12 +123,24 @@ class HorizonPlanner {
     }
     acceleration = optimal_control(steps[0], x);
     if (!acceleration.allFinite()) return Status::NonFinite;
-    // The states the window's controls lead to, one per knot.
-    planned_time_ = time;
-    return roll_out<S, Nx, D>(system_, x, steps, {planned_.data(), horizon_}, {});
+    plan_time_ = time;
+    plan_start_ = x;
+    rolled_out_ = false;
+    return Status::Ok;
   }
 
-  // The plan is x held still from `time` (before the first plan()).
+  // The last plan rolled out over its window (the states its controls lead to, one per knot),
+  // for planned_at(): what the other arm of a synergistic task takes as its relative frame.
+  // Once per plan(); a leader-follower cycle does without.
+  [[nodiscard]] Status roll_out_plan() {
+    if (rolled_out_) return Status::Ok;
+    planned_time_ = plan_time_;
+    rolled_out_ = true;
+    return roll_out<S, Nx, D>(system_, plan_start_, {window_.data(), horizon_ - 1},
+                              {planned_.data(), horizon_}, {});
+  }
+
+  // The plan is x held still from `time` (before the first roll_out_plan()).
   void hold_plan(S time, const State& x) {
     planned_time_ = time;
     State still = x;
@@ -137,8 +148,8 @@ class HorizonPlanner {
     planned_.fill(still);
   }
 
-  // The last plan's state at time t: interpolated between its knots, held before the first and
-  // continued at constant velocity after the last.
+  // The rolled-out plan's state at time t: interpolated between its knots, held before the
+  // first and continued at constant velocity after the last.
   [[nodiscard]] State planned_at(S t) const {
     const S position = (t - planned_time_) / step_;
     if (!(position > S(0))) return planned_[0];
@@ -373,8 +384,11 @@ class HorizonPlanner {
   std::array<Step, kSlots<N - 1>> window_{};  // this cycle's: blended or factorised at the knots
   std::array<State, kSlots<N>> mean_{};
   std::array<State, kSlots<N>> information_{};
-  std::array<State, kSlots<N>> planned_{};  // the last plan, knot by knot from planned_time_
+  std::array<State, kSlots<N>> planned_{};  // the rolled-out plan, knot by knot from planned_time_
   S planned_time_ = S(0);
+  State plan_start_ = State::Zero();  // the last plan()'s state and time
+  S plan_time_ = S(0);
+  bool rolled_out_ = false;  // planned_ is the last plan()'s
   LinearSystem<S, Nx, D> system_{};
   Mat<S, D, D> control_cost_ = Mat<S, D, D>::Identity();
   Mat<S, Nx, Nx> value_ = Mat<S, Nx, Nx>::Zero();  // the preparation's running P

@@ -242,6 +242,8 @@ TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
   State mean;
   bool refreshed = false;
   ASSERT_EQ(planner->plan(t, x, knots, u, mean, refreshed, true), Status::Ok);
+  EXPECT_EQ(planner->planned_at(t + 7.5 * dt), still);  // not rolled out yet
+  ASSERT_EQ(planner->roll_out_plan(), Status::Ok);
   const birp::testing::BatchTrackingSolution solution = batch(t);
   double worst = 0.0;
   for (std::size_t i = 0; i < horizon; ++i) {
