@@ -48,7 +48,8 @@ Options:
   --check                   validate the settings, the model and the task, print the bus
                             load, and exit (0 when all is well) without opening a bus
   --mode leader-follower|synergistic
-                            one follower arm and a leader stream (default), or both arms
+                            one follower arm and a leader stream (default), or both arms;
+                            given here, the file's settings of the other mode are set aside
   --arm left|right          leader-follower: the arm that follows (the other one leads, from
                             the leader bus)
   --follower-bus IF         leader-follower: the follower's drives (may be the leader bus)
@@ -152,6 +153,19 @@ bool buses_fit_mode(const RuntimeOptions& o) {
   return false;
 }
 
+// A mode chosen on the command line sets aside the configuration file's settings of the other
+// mode (the shipped file names leader-follower's buses); given in one source, they conflict.
+void set_aside_other_mode(const CLI::App& app, RuntimeOptions& o) {
+  if (o.mode == ControlMode::Synergistic) {
+    if (app.count("--follower-bus") == 0) o.follower_bus.clear();
+    if (app.count("--leader-bus") == 0) o.leader_bus.clear();
+    if (app.count("--arm") == 0) o.follower.reset();
+  } else {
+    if (app.count("--left-bus") == 0) o.arm_bus[index(Arm::Left)].clear();
+    if (app.count("--right-bus") == 0) o.arm_bus[index(Arm::Right)].clear();
+  }
+}
+
 }  // namespace
 
 ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOptions& o) {
@@ -238,6 +252,7 @@ ParseResult parse_runtime_options(int argc, const char* const* argv, RuntimeOpti
   }
   if (help) return ParseResult::Help;
   if (app.count("--cycle-us") > 0) o.cycle_ns = cycle_us * 1000;
+  if (app.count("--mode") > 0) set_aside_other_mode(app, o);
   if (!buses_fit_mode(o)) return ParseResult::BadInput;
   if (o.heartbeat_timeout_ms <= o.heartbeat_ms) {
     std::fprintf(stderr, "error: --heartbeat-timeout-ms must exceed --heartbeat-ms\n");

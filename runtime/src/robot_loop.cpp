@@ -72,6 +72,7 @@ drivers::Status RobotLoop::start(const LoopSetup& setup, std::int64_t now_ns) {
   poses_seen_ = 0;
   statistics_ = {};
   failure_ = LoopFailure::None;
+  shutdown_requested_ = false;
   state_ = LoopState::BringingUp;
   return drivers::Status::Ok;
 }
@@ -99,8 +100,10 @@ bool RobotLoop::all_off() const {
 }
 
 // Every driven arm toward Off (from Faulted straight there; otherwise in order). An arm still
-// bringing up refuses, as one that failed to: its drives never left pre-operational.
+// bringing up refuses, as one that failed to: it is no longer stepped, so its drives stay
+// pre-operational (its bring-up is abandoned, never finished into operational).
 void RobotLoop::shut_down_arms() {
+  shutdown_requested_ = true;
   bool any = false;
   for (const Arm a : {Arm::Left, Arm::Right}) {
     shutting_down_[index(a)] = driven_[index(a)] && is_ok(arms_[index(a)].shutdown());
@@ -264,7 +267,8 @@ void RobotLoop::cycle(std::int64_t now_ns) {
   }
   if (state_ != LoopState::Done) {
     for (const Arm a : {Arm::Left, Arm::Right}) {
-      if (driven_[index(a)]) (void)arms_[index(a)].step(now_ns);  // its status shows in phase()
+      const bool steps = shutdown_requested_ ? shutting_down_[index(a)] : driven_[index(a)];
+      if (steps) (void)arms_[index(a)].step(now_ns);  // its status shows in phase()
     }
   }
   if (state_ == LoopState::ShuttingDown && all_off()) state_ = LoopState::Done;

@@ -74,8 +74,8 @@ struct BoxTask {
 struct CarryRun {
   WidthDeviation carried;  // while the box is carried (DemonstratedCarry)
   WidthDeviation grasped;  // from the hands' closing on it (the controller's phase kGrasped)
-  std::array<double, 2> pick_error{};   // m, each hand to its hold on the box when lifted
-  std::array<double, 2> place_error{};  // and when placed
+  std::array<double, 2> pick_error{-1.0, -1.0};   // m, each hand to its hold when lifted
+  std::array<double, 2> place_error{-1.0, -1.0};  // and when placed (-1: never)
   double offline_rms = 0.0;  // m, the commanded hands against `birp generate`'s, both arms
   double offline_max = 0.0;
   std::size_t not_tracking_cycles = 0;
@@ -188,7 +188,9 @@ TEST(BoxCarryingClosedLoop, BothHandsCarryTheMovedBoxAtTheDemonstratedWidth) {
   EXPECT_LT(run.carried.max, 0.01);
   // Both hands at their holds on the moved box (it moved 7 cm) when it is lifted and placed.
   for (std::size_t h = 0; h < 2; ++h) {
+    EXPECT_GE(run.pick_error[h], 0.0) << "the box was never lifted";
     EXPECT_LT(run.pick_error[h], 0.02) << h;
+    EXPECT_GE(run.place_error[h], 0.0) << "the box was never placed";
     EXPECT_LT(run.place_error[h], 0.02) << h;
   }
   EXPECT_LT(run.offline_rms, 0.01);

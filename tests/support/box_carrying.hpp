@@ -28,8 +28,9 @@ struct DemonstratedCarry {
   // close to where it ends before it gets there).
   double lifted = 0.0;
   double placed = 1.0;
-  double width = 0.0;                      // m, the hands' mean distance meanwhile
-  std::array<Eigen::Vector3d, 2> grasp{};  // each hand in the box's frame meanwhile (mean)
+  double width = 0.0;  // m, the hands' mean distance meanwhile
+  // Each hand in the box's frame meanwhile (mean).
+  std::array<Eigen::Vector3d, 2> grasp{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 
   static constexpr double kLifted = 0.01;
   static constexpr double kArrived = 0.001;
@@ -61,7 +62,6 @@ inline DemonstratedCarry demonstrated_carry(const std::vector<CarryDemonstration
     out.placed = std::min(out.placed, phase(rest, T));
   }
   std::size_t n = 0;
-  out.grasp = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   for (const CarryDemonstration& d : demos) {
     const std::size_t T = d.box.size();
     for (std::size_t k = 0; k < T; ++k) {

@@ -59,11 +59,12 @@ if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
            WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
   set_tests_properties(vm-arm64.runtime PROPERTIES LABELS vm-arm64 TIMEOUT 900)
   # Again with the programs of the arm64 packages (install.packages unpacks them): what a
-  # controller gets from apt is what runs the loop.
+  # controller gets from apt is what runs the loop. The two-arm box run is left to the build's
+  # programs above (the same code; its minute in the emulated VM does not fit CI's budget twice).
   add_test(NAME vm-arm64.runtime_from_package
            COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 900 --share ${BIRP_VCAN_OUTPUT} --
                    env BIRP_PROGRAMS_DIR=${PROJECT_BINARY_DIR}/tests/install/packages/root/usr/bin
-                   $<TARGET_FILE:vcan_runtime_tests>
+                   $<TARGET_FILE:vcan_runtime_tests> --gtest_filter=-*BothArms*
            WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
   set_tests_properties(vm-arm64.runtime_from_package PROPERTIES LABELS vm-arm64 TIMEOUT 900
                        FIXTURES_REQUIRED birp_packages RUN_SERIAL ON)

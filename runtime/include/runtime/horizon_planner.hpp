@@ -132,12 +132,15 @@ class HorizonPlanner {
   // The last plan rolled out over its window (the states its controls lead to, one per knot),
   // for planned_at(): what the other arm of a synergistic task takes as its relative frame.
   // Once per plan(); a leader-follower cycle does without.
+  // A roll-out that fails leaves the plan's start held still, never a half-written plan.
   [[nodiscard]] Status roll_out_plan() {
     if (rolled_out_) return Status::Ok;
     planned_time_ = plan_time_;
     rolled_out_ = true;
-    return roll_out<S, Nx, D>(system_, plan_start_, {window_.data(), horizon_ - 1},
-                              {planned_.data(), horizon_}, {});
+    const Status s = roll_out<S, Nx, D>(system_, plan_start_, {window_.data(), horizon_ - 1},
+                                        {planned_.data(), horizon_}, {});
+    if (!is_ok(s)) hold_plan(plan_time_, plan_start_);
+    return s;
   }
 
   // The plan is x held still from `time` (before the first roll_out_plan()).
@@ -191,6 +194,7 @@ class HorizonPlanner {
     duration_ = duration;
     last_index_ = static_cast<long>(samples) - 1;
     horizon_ = horizon;
+    hold_plan(S(0), State::Zero());
     control_cost_ = Mat<S, D, D>::Identity() * control_cost;
     // Spread a window's horizon - 1 Riccati steps over the cycles of one grid step, with a
     // cycle to spare.

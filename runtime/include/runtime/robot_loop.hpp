@@ -119,7 +119,8 @@ class RobotLoop {
   Clock clock_;
   std::array<bool, 2> driven_{};
   std::array<bool, 2> enable_requested_{};
-  std::array<bool, 2> shutting_down_{};
+  std::array<bool, 2> shutting_down_{};  // the arms that accepted the shutdown
+  bool shutdown_requested_ = false;      // from then on only those are stepped
   std::span<CycleRecord> log_;
   std::size_t logged_ = 0;
   std::uint64_t unlogged_ = 0;

@@ -24,20 +24,25 @@ using testing::g_now;
 struct ArmBench {
   explicit ArmBench(Arm a, drivers::InjectedFault fault = drivers::InjectedFault::None,
                     std::size_t fault_joint = 0, std::uint32_t after_syncs = 0) {
-    drivers::SimulatedArmConfig config = birp::testing::curi_simulated_arm();
+    config = birp::testing::curi_simulated_arm();
     const Vec<double, 7> ready = curi_ready_posture(a);
     for (std::size_t j = 0; j < 7; ++j)
       config.joints[j].initial_position = ready(static_cast<Eigen::Index>(j));
     config.faults[fault_joint] = {fault, after_syncs};
-    EXPECT_EQ(sim.power_on(config, g_now), drivers::Status::Ok);
+    power_on();
   }
+  void power_on() { EXPECT_EQ(sim.power_on(config, g_now), drivers::Status::Ok); }
+  // The drives take the master's frames and answer, unless switched off (frames lost).
   void answer() {
     drivers::CanFrame frame;
-    while (is_ok(sim_bus.receive(frame, 0)))
-      sim.on_frame(frame, g_now);
-    sim.poll(g_now);
+    while (is_ok(sim_bus.receive(frame, 0))) {
+      if (powered) sim.on_frame(frame, g_now);
+    }
+    if (powered) sim.poll(g_now);
   }
 
+  drivers::SimulatedArmConfig config;
+  bool powered = true;
   birp::testing::MemoryCanBus::Network network;
   birp::testing::MemoryCanBus master_bus{network};
   birp::testing::MemoryCanBus sim_bus{network};
@@ -116,6 +121,53 @@ TEST(RobotLoopTwoArms, BringsBothUpControlsBothAndShutsBothDownWithoutAllocating
     EXPECT_EQ(rig->loop->arm(a).phase(), ArmPhase::Off);
 }
 
+// An arm that comes up later (its drives boot once the other arm is configured): neither arm is
+// enabled before both are configured, and then both are.
+TEST(RobotLoopTwoArms, NeitherArmIsEnabledBeforeBothAreConfigured) {
+  auto rig = std::make_unique<TwoArmRig>();
+  rig->right->powered = false;  // its boot-ups gone, the master's reset lost on its drives
+  drivers::CanFrame frame;
+  while (is_ok(rig->right->master_bus.receive(frame, 0))) {
+  }
+  ASSERT_EQ(rig->loop->start(rig->setup(), g_now), drivers::Status::Ok);
+  for (int k = 0; k < 2000 && rig->loop->arm(Arm::Left).phase() != ArmPhase::Ready; ++k)
+    rig->cycle();
+  ASSERT_EQ(rig->loop->arm(Arm::Left).phase(), ArmPhase::Ready);
+  for (int k = 0; k < 50; ++k) {  // the left arm configured, the right one silent: it waits
+    rig->cycle();
+    ASSERT_EQ(rig->loop->arm(Arm::Left).phase(), ArmPhase::Ready) << k;
+  }
+  rig->right->powered = true;  // the right arm's drives boot
+  rig->right->power_on();
+  bool left_enabled_alone = false;
+  for (int k = 0; k < 2000 && rig->loop->state() != LoopState::Controlling; ++k) {
+    rig->cycle();
+    const ArmPhase left = rig->loop->arm(Arm::Left).phase();
+    const ArmPhase right = rig->loop->arm(Arm::Right).phase();
+    left_enabled_alone =
+        left_enabled_alone || ((left == ArmPhase::Enabling || left == ArmPhase::OperationEnabled) &&
+                               right == ArmPhase::BringingUp);
+  }
+  EXPECT_FALSE(left_enabled_alone);
+  ASSERT_EQ(rig->loop->state(), LoopState::Controlling) << to_string(rig->loop->failure());
+  for (const Arm a : {Arm::Left, Arm::Right})
+    EXPECT_EQ(rig->loop->arm(a).phase(), ArmPhase::OperationEnabled);
+}
+
+// Stopped while both arms still come up: both are left alone, not stepped into operation.
+TEST(RobotLoopTwoArms, AShutdownDuringTheBringUpLeavesBothArmsOutOfOperation) {
+  auto rig = std::make_unique<TwoArmRig>();
+  ASSERT_EQ(rig->loop->start(rig->setup(), g_now), drivers::Status::Ok);
+  rig->cycle();
+  ASSERT_EQ(rig->loop->arm(Arm::Left).phase(), ArmPhase::BringingUp);
+  rig->loop->request_shutdown();
+  EXPECT_EQ(rig->loop->state(), LoopState::Done);
+  for (int k = 0; k < 500; ++k)
+    rig->cycle();
+  for (const Arm a : {Arm::Left, Arm::Right})
+    EXPECT_EQ(rig->loop->arm(a).phase(), ArmPhase::BringingUp) << "stepped after the shutdown";
+}
+
 // The box is held by both hands: one arm's fault must stop the other too.
 TEST(RobotLoopTwoArms, AFaultOnOneArmQuickStopsTheOther) {
   auto rig = std::make_unique<TwoArmRig>(
@@ -162,7 +214,10 @@ TEST(RobotLoopTwoArms, RefusesArmsOrABusThatAreNotTheControllers) {
   LoopSetup left_only = rig->setup();
   left_only.arm[index(Arm::Right)].reset();
   EXPECT_EQ(rig->loop->start(left_only, g_now), drivers::Status::InvalidArgument);
-  EXPECT_EQ(rig->loop->state(), LoopState::Done);
+  rig->loop->cycle(g_now + 4'000'000);  // nothing was started: no frame goes to either arm
+  drivers::CanFrame frame;
+  EXPECT_NE(rig->left->sim_bus.receive(frame, 0), drivers::Status::Ok);
+  EXPECT_NE(rig->right->sim_bus.receive(frame, 0), drivers::Status::Ok);
   // A leader-follower controller on a loop without a leader bus.
   testing::CuriControllerFixture follower;
   ASSERT_EQ(follower.configure(testing::golden_blob()).status, Status::Ok);

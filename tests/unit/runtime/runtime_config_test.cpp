@@ -372,6 +372,27 @@ TEST(RuntimeOptions, EachModeTakesItsOwnBusesAndRefusesTheOthers) {
   ASSERT_EQ(parse({"--config", config}, filed), ParseResult::Run);
   EXPECT_EQ(filed.mode, ControlMode::Synergistic);
   EXPECT_EQ(filed.arm_bus[index(Arm::Right)], "can1");
+  // The shipped file names leader-follower's buses: --mode synergistic sets them aside.
+  RuntimeOptions switched;
+  ASSERT_EQ(parse({"--config", BIRP_DEFAULT_RUNTIME_CONFIG, "--mode", "synergistic", "--left-bus",
+                   "can0", "--right-bus", "can1"},
+                  switched),
+            ParseResult::Run);
+  EXPECT_TRUE(switched.follower_bus.empty());
+  EXPECT_FALSE(switched.follower.has_value());
+  RuntimeOptions back;
+  ASSERT_EQ(parse({"--config", config, "--mode", "leader-follower", "--follower-bus", "can0",
+                   "--leader-bus", "can1", "--arm", "left"},
+                  back),
+            ParseResult::Run);
+  EXPECT_TRUE(back.arm_bus[index(Arm::Left)].empty());
+  // One source naming both modes' buses conflicts.
+  const std::string both_modes = write(dir, "both.toml",
+                                       "model = \"m.birp\"\nmode = \"synergistic\"\n"
+                                       "left_bus = \"can0\"\nright_bus = \"can1\"\n"
+                                       "leader_bus = \"can2\"\n");
+  RuntimeOptions conflicting;
+  EXPECT_EQ(parse({"--config", both_modes}, conflicting), ParseResult::BadInput);
   const std::string wrong = write(dir, "wrong.toml", "mode = \"both\"\n");
   RuntimeOptions refused;
   EXPECT_EQ(parse({"--config", wrong}, refused), ParseResult::BadInput);
@@ -419,12 +440,13 @@ TEST(RuntimeOptions, TheProgramRefusesABadConfigurationBeforeTheBus) {
   EXPECT_NE(read(out).find("the model uses this frame: give --start-left"), std::string::npos)
       << read(out);
   EXPECT_EQ(run("--config '" + buses + "' --task '" + task + "' --check"), 0) << read(out);
-  // Both arms: every frame either arm's model uses (the right arm's object), each bus's load.
-  const std::string synergistic =
-      "'" + std::string(BIRP_GOLDEN_DIR) +
-      "/model_v1_d3.birp' --mode synergistic --left-bus nosuchcan0 --right-bus nosuchcan1 "
-      "--coordination relative-frames --task '" +
-      task + "'";
+  // Both arms: every frame either arm's model uses (the right arm's object), then valid.
+  // (Appended, not "'" + std::string: GCC 12 warns of an overlapping memcpy there, wrongly.)
+  std::string synergistic = "'";
+  synergistic += std::string(BIRP_GOLDEN_DIR) +
+                 "/model_v1_d3.birp' --mode synergistic --left-bus nosuchcan0 --right-bus "
+                 "nosuchcan1 --coordination relative-frames --task '";
+  synergistic += task + "'";
   EXPECT_EQ(run(synergistic + " --check"), 2);
   EXPECT_NE(read(out).find("the model uses object 1: give 2 --object frames"), std::string::npos)
       << read(out);
