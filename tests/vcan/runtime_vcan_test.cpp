@@ -724,6 +724,8 @@ TEST_F(RuntimeOnVcan, BothArmsCarryAMovedBoxEachOnItsOwnBus) {
       carried.max, pick_error[0], pick_error[1], place_error[0], place_error[1]);
   EXPECT_GT(carried.samples, 50U);
   EXPECT_LT(carried.max, 0.01);
+  // 2 cm to the holds on a box moved 7 cm: measured 1.6 cm at 4 ms (2.2 cm at 20 ms, a period
+  // this test is not run at: CMakeLists.txt).
   for (std::size_t h = 0; h < 2; ++h) {
     EXPECT_GE(pick_error[h], 0.0) << "the box was never lifted";
     EXPECT_LT(pick_error[h], 0.02) << h;
