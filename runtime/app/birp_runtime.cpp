@@ -60,7 +60,8 @@ const char* mode_name(const RuntimeOptions& o) {
   return app::kRobotModeNames[o.mode == ControlMode::Synergistic ? 1 : 0].data();
 }
 
-// The arms the run commands: the follower, or both.
+// The arms the run commands: the follower, or both (what the controller commands once
+// configured; the task's frames are checked also when configure() refused).
 bool commands(const RuntimeOptions& o, Arm a) {
   return o.mode == ControlMode::Synergistic || a == *o.follower;
 }
@@ -128,12 +129,12 @@ bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
     std::fprintf(stderr, "error: CURI's arm chains: %s\n", to_string(s));
     return false;
   }
-  for (const Arm a : {Arm::Left, Arm::Right}) {
-    if (!o.joints || !commands(o, a)) continue;
-    // The configured limits, within the description's (checked when read).
-    for (int j = 0; j < curi::kArmJoints; ++j) {
-      chains[index(a)].lower[j] = (*o.joints)[static_cast<std::size_t>(j)].lower;
-      chains[index(a)].upper[j] = (*o.joints)[static_cast<std::size_t>(j)].upper;
+  // The configured limits, within the description's (checked when read), on both chains: an
+  // arm the mode does not command ignores its chain.
+  for (auto& chain : chains) {
+    for (int j = 0; o.joints && j < curi::kArmJoints; ++j) {
+      chain.lower[j] = (*o.joints)[static_cast<std::size_t>(j)].lower;
+      chain.upper[j] = (*o.joints)[static_cast<std::size_t>(j)].upper;
     }
   }
   ControllerConfig<double, curi::kArmJoints> config = curi_default_config();

@@ -50,6 +50,19 @@ class ConfigReader {
     return ok() ? table.get(key) : nullptr;
   }
 
+  // A key naming one of a few values: `parse` maps its text to one (nullopt: none of them).
+  template <typename Out, typename Parse>
+  void choice(const toml::table& table, std::string_view key, Parse parse, const char* allowed,
+              Out& out) {
+    const toml::node* node = find(table, key);
+    if (node == nullptr) return;
+    if (const auto value = parse(node->value<std::string_view>().value_or("")); value) {
+      out = *value;
+    } else {
+      fail(node->source(), std::string(key), std::string("must be ") + allowed);
+    }
+  }
+
   void text(const toml::table& table, const std::string& prefix, std::string_view key,
             std::string& out) {
     const toml::node* node = find(table, key);
@@ -323,41 +336,25 @@ bool parse_runtime_config(std::string_view text, const std::string& path, Runtim
   r.text(root, "", "leader_bus", o.leader_bus);
   r.text(root, "", "left_bus", o.arm_bus[index(Arm::Left)]);
   r.text(root, "", "right_bus", o.arm_bus[index(Arm::Right)]);
-  if (const toml::node* node = r.find(root, "mode")) {
-    const std::optional<ControlMode> mode =
-        robot_mode(node->value<std::string_view>().value_or(""));
-    if (mode) {
-      o.mode = *mode;
-    } else {
-      r.fail(node->source(), "mode", "must be \"leader-follower\" or \"synergistic\"");
-    }
-  }
-  if (const toml::node* node = r.find(root, "arm")) {
-    const std::optional<std::string_view> arm = node->value<std::string_view>();
-    if (arm == "left" || arm == "right") {
-      o.follower = arm == "left" ? Arm::Left : Arm::Right;
-    } else {
-      r.fail(node->source(), "arm", "must be \"left\" or \"right\"");
-    }
-  }
-  if (const toml::node* node = r.find(root, "coordination")) {
-    const std::optional<OnlineCoordination> coordination =
-        online_coordination(node->value<std::string_view>().value_or(""));
-    if (coordination) {
-      o.coordination = *coordination;
-    } else {
-      r.fail(node->source(), "coordination",
-             "must be \"as-fitted\", \"relative-frames\" or \"independent\"");
-    }
-  }
-  if (const toml::node* node = r.find(root, "leader_format")) {
-    const std::optional<std::string_view> format = node->value<std::string_view>();
-    if (format == "classic" || format == "fd") {
-      o.leader_format = format == "fd" ? drivers::FrameFormat::Fd : drivers::FrameFormat::Classic;
-    } else {
-      r.fail(node->source(), "leader_format", "must be \"classic\" or \"fd\"");
-    }
-  }
+  r.choice(root, "mode", robot_mode, "\"leader-follower\" or \"synergistic\"", o.mode);
+  r.choice(
+      root, "arm",
+      [](std::string_view arm) -> std::optional<Arm> {
+        if (arm == "left") return Arm::Left;
+        if (arm == "right") return Arm::Right;
+        return std::nullopt;
+      },
+      "\"left\" or \"right\"", o.follower);
+  r.choice(root, "coordination", online_coordination,
+           "\"as-fitted\", \"relative-frames\" or \"independent\"", o.coordination);
+  r.choice(
+      root, "leader_format",
+      [](std::string_view format) -> std::optional<drivers::FrameFormat> {
+        if (format == "classic") return drivers::FrameFormat::Classic;
+        if (format == "fd") return drivers::FrameFormat::Fd;
+        return std::nullopt;
+      },
+      "\"classic\" or \"fd\"", o.leader_format);
   std::int64_t cycle_us = o.cycle_ns / 1000;
   r.number(root, "", "cycle_us", kCycleUs, cycle_us);
   o.cycle_ns = cycle_us * 1000;

@@ -1,6 +1,3 @@
-#include <array>
-#include <new>
-
 #include <gtest/gtest.h>
 
 #include <birp/curi_arms.hpp>
@@ -144,19 +141,19 @@ TEST(InverseKinematics, RefusesNonFiniteInput) {
       Status::NonFinite);
 }
 
-// A position target built over memory full of NaN bit patterns (what a stack may hold): its
-// orientation is defined, and free. (`IkTarget<S>{position, {}, false}` left it as it found it:
-// the runtime's IK refused such targets as non-finite, now and then.)
-TEST(InverseKinematics, APositionTargetHasADefinedFreeOrientation) {
-  alignas(IkTarget<double>) std::array<unsigned char, sizeof(IkTarget<double>)> storage{};
-  storage.fill(0xFF);
-  const auto* target =
-      new (storage.data()) IkTarget<double>(IkTarget<double>::at(Vec<double, 3>(0.5, 0.3, 1.0)));
-  EXPECT_TRUE(target->orientation.isIdentity());
-  EXPECT_FALSE(target->constrain_orientation);
-  const IkTarget<double> posed =
-      IkTarget<double>::posed(Vec<double, 3>(0.5, 0.3, 1.0), Mat<double, 3, 3>::Identity());
+// The targets' constructors define every member: a position target's orientation is free and
+// the identity (`IkTarget<S>{position, {}, false}` left it uninitialised, and the runtime's IK
+// refused such targets as non-finite now and then).
+TEST(InverseKinematics, TargetConstructorsDefineTheOrientation) {
+  const Vec<double, 3> p(0.5, 0.3, 1.0);
+  const IkTarget<double> at = IkTarget<double>::at(p);
+  EXPECT_TRUE(at.orientation.isIdentity(0.0));
+  EXPECT_FALSE(at.constrain_orientation);
+  EXPECT_EQ(at.position, p);
+  const Mat<double, 3, 3> turned = Eigen::AngleAxisd(0.3, Vec<double, 3>::UnitZ()).matrix();
+  const IkTarget<double> posed = IkTarget<double>::posed(p, turned);
   EXPECT_TRUE(posed.constrain_orientation);
+  EXPECT_EQ(posed.orientation, turned);
 }
 
 // The posture term works in the task's null space: the target is still reached, and the
