@@ -55,7 +55,12 @@ birp_vcan_test(leader $<TARGET_FILE:vcan_leader_tests>)
 if(BIRP_SANITIZE)
   set(BIRP_VCAN_RUNTIME_FILTER --gtest_filter=-*BothArms*)
 endif()
-birp_vcan_test(runtime $<TARGET_FILE:vcan_runtime_tests> ${BIRP_VCAN_RUNTIME_FILTER})
+# Its tests run whole tasks in real time (a minute each under the sanitizers): two shards, each in
+# its own VM, run side by side.
+foreach(shard 0 1)
+  birp_vcan_test(runtime_shard${shard} env GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${shard}
+                 $<TARGET_FILE:vcan_runtime_tests> ${BIRP_VCAN_RUNTIME_FILTER})
+endforeach()
 # The aarch64 build runs the end-to-end runtime test in the arm64 VM (Debian's arm64 kernel on an
 # emulated Cortex-A53) with the cross-built programs and the VM's own can-utils. Labelled
 # vm-arm64, not vcan: the cross test presets leave out vcan, the tests of the host's architecture.
