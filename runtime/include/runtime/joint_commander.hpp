@@ -78,9 +78,9 @@ class JointCommander {
 
  private:
   SerialChain<S, NJ> chain_{};
-  Vec<S, NJ> lower_ = Vec<S, NJ>::Zero();
-  Vec<S, NJ> upper_ = Vec<S, NJ>::Zero();
-  Vec<S, NJ> max_step_ = Vec<S, NJ>::Zero();
+  Vec<S, NJ> lower_;  // limits and steps from configure()
+  Vec<S, NJ> upper_;
+  Vec<S, NJ> max_step_;
   Vec<S, NJ> targets_ = Vec<S, NJ>::Zero();
   IkOptions<S, NJ> options_{};
   bool configured_ = false;
