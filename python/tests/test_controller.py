@@ -93,15 +93,27 @@ def test_models_and_settings_the_controller_cannot_take_are_refused(pouring):
         controller.cycle(0.0, right=[0.0, 1.0])
 
 
-def test_a_model_whose_coordination_the_controller_cannot_run_is_refused_unless_told(pouring):
-    """The runtime runs coordination by the relative frames only: a ctrl model's follower would
-    ignore the leader, so it is refused as fitted, and runs alone when asked to."""
-    _, task, _ = pouring
+def test_a_ctrl_follower_runs_coupled_to_the_leader_and_is_refused_without_its_cost(pouring):
+    """A ctrl model's follower has no relative frame: as fitted, its relative-motion cost couples
+    it to the leader (a leader moved sideways moves it); without the cost it would ignore the
+    leader, so relative-frames is refused, and independent runs it alone."""
+    _, task, motion = pouring
     ctrl = birp.fit(birp.synthesize("pouring"), coordination="ctrl", left_frames="start,end",
                     right_frames="cup", components=4)
-    with pytest.raises(birp.Error, match="relative-motion cost") as error:
-        birp.Controller(ctrl, task)
-    assert error.value.status == birp.Status.InvalidArgument
-    with pytest.raises(birp.Error, match="follower's model has no relative frame"):
+    with pytest.raises(birp.Error, match="neither a relative frame nor") as error:
         birp.Controller(ctrl, task, coordination="relative-frames")
-    assert not birp.Controller(ctrl, task, coordination="independent").started
+    assert error.value.status == birp.Status.InvalidArgument
+
+    def follower_end(coordination, shift):
+        def moved(now, i):
+            step = min(int(now / motion.time_step), len(motion.time) - 1)
+            return {"position": motion.left[step, :3] + shift, "sequence": i, "stamp": now}
+        controller = birp.Controller(ctrl, task, coordination=coordination)
+        _, q = run(controller, motion, task, 800, leader=moved)
+        return birp.fk(q, arm="right")["position"]
+
+    shift = np.array([0.0, 0.05, 0.0])
+    coupled = follower_end("as-fitted", shift) - follower_end("as-fitted", 0 * shift)
+    alone = follower_end("independent", shift) - follower_end("independent", 0 * shift)
+    assert coupled @ shift / (shift @ shift) > 0.1, coupled
+    assert np.linalg.norm(alone) < 1e-9, alone

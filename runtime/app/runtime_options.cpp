@@ -58,10 +58,11 @@ Options:
   --right-bus IF            synergistic: the right arm's drives (another interface)
   --coordination as-fitted|relative-frames|independent
                             what the commanded arms run of the model's coordination: all of it
-                            (default; a model whose coordination this controller cannot run,
-                            or where no commanded arm has a relative frame, is refused), the
-                            relative frames only (a relative-motion cost left out), or nothing
-                            (each arm on its own frames, ignoring the other)
+                            (default: the relative frames and a follower's relative-motion
+                            cost; a relative-motion cost in synergistic mode, or arms that
+                            would ignore each other, are refused), the relative frames only
+                            (a relative-motion cost left out), or nothing (each arm on its own
+                            frames, ignoring the other)
   --cycle-us US             control period, also the SYNC period (default 4000)
   --horizon N               receding-horizon steps (default 50, at most 100)
   --duration S              stop after S seconds of control (default: until a signal)

@@ -16,15 +16,16 @@ namespace {
 // from the argument. "Full" recomputes the Riccati quadratic part every cycle (the worst case,
 // and what rotating frames would need); "Cached" is the normal cycle, where it is recomputed
 // in slices in the background and swapped in when the phase crosses a grid step, so every cycle
-// costs about the same.
-void RuntimeCycle(benchmark::State& state, ControlMode mode, bool full) {
+// costs about the same. "Coupled" runs the model's relative-motion cost too (as fitted: the
+// follower coupled to the leader); the others leave it out.
+void RuntimeCycle(benchmark::State& state, ControlMode mode, bool full, bool coupled) {
   auto controller = std::make_unique<CuriController>();
   CuriChains chains;
   if (!is_ok(make_curi_chains({}, chains))) state.SkipWithError("chains");
   auto config = curi_default_config();
   config.mode = mode;
   config.follower = Arm::Left;
-  config.coordination = OnlineCoordination::RelativeFrames;  // no relative-motion cost
+  config.coordination = coupled ? OnlineCoordination::AsFitted : OnlineCoordination::RelativeFrames;
   config.horizon = static_cast<std::size_t>(state.range(0));
   config.refactorize_every_cycle = full;
   TaskParameters<double, 3> task;
@@ -68,11 +69,19 @@ void args(benchmark::internal::Benchmark* b) {
   b->Arg(25)->Arg(50)->Arg(100);
 }
 
-BENCHMARK_CAPTURE(RuntimeCycle, LeaderFollowerCached, ControlMode::LeaderFollower, false)
+BENCHMARK_CAPTURE(RuntimeCycle, LeaderFollowerCached, ControlMode::LeaderFollower, false, false)
     ->Apply(args);
-BENCHMARK_CAPTURE(RuntimeCycle, LeaderFollowerFull, ControlMode::LeaderFollower, true)->Apply(args);
-BENCHMARK_CAPTURE(RuntimeCycle, SynergisticCached, ControlMode::Synergistic, false)->Apply(args);
-BENCHMARK_CAPTURE(RuntimeCycle, SynergisticFull, ControlMode::Synergistic, true)->Apply(args);
+BENCHMARK_CAPTURE(RuntimeCycle, LeaderFollowerFull, ControlMode::LeaderFollower, true, false)
+    ->Apply(args);
+BENCHMARK_CAPTURE(RuntimeCycle, SynergisticCached, ControlMode::Synergistic, false, false)
+    ->Apply(args);
+BENCHMARK_CAPTURE(RuntimeCycle, SynergisticFull, ControlMode::Synergistic, true, false)
+    ->Apply(args);
+BENCHMARK_CAPTURE(RuntimeCycle, LeaderFollowerCoupledCached, ControlMode::LeaderFollower, false,
+                  true)
+    ->Apply(args);
+BENCHMARK_CAPTURE(RuntimeCycle, LeaderFollowerCoupledFull, ControlMode::LeaderFollower, true, true)
+    ->Apply(args);
 
 }  // namespace
 }  // namespace birp::runtime

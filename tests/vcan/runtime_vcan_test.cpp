@@ -504,10 +504,10 @@ TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZer
 }
 
 // Refused before any frame: a corrupt blob, a model whose coordination the follower cannot run
-// (the golden model's right arm has no relative frame, and it has a relative-motion cost), a
-// cycle the bus cannot carry, an FD leader on an
-// interface that cannot carry FD frames (a second vcan with the classic MTU), a directory or a
-// never-ending device as the model.
+// (the golden model's right arm has no relative frame, and its relative-motion cost is left out
+// by relative-frames), a cycle the bus cannot carry, an FD leader on an interface that cannot
+// carry FD frames (a second vcan with the classic MTU), a directory or a never-ending device as
+// the model.
 TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
   const ExtraVcan classic("birpc", 16);
   ASSERT_TRUE(classic.made()) << "cannot make the classic vcan interface " << classic.name()
@@ -528,14 +528,11 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
   };
   const std::vector<Case> cases{
       {runtime_command(corrupt, {"--start-left 0.6,0.2,1.0"}), "is not a valid model blob"},
-      {runtime_command(good,
-                       {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1"}),
-       "the model (coordination all) does not fit this task or configuration (leader-follower, "
-       "--coordination as-fitted): invalid argument (coordination: the model's relative-motion "
-       "cost"},
       {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
                               "--coordination relative-frames"}),
-       "(coordination: the follower's model has no relative frame"},
+       "the model (coordination all) does not fit this task or configuration (leader-follower, "
+       "--coordination relative-frames): invalid argument (coordination: the follower's model "
+       "has neither a relative frame nor"},
       {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
                               "--coordination independent", "--cycle-us 1000"}),
        "does not fit the bus"},

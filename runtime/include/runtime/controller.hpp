@@ -20,11 +20,12 @@ namespace birp::runtime {
 //
 // Per cycle in leader-follower mode: supervise the leader's pose (staleness, jumps, NaN) ->
 // advance the phase -> reference over the horizon with the relative frame at the leader
-// (predicted at constant velocity) -> Riccati (quadratic part cached between phase-grid steps,
+// (predicted at constant velocity) and, for a model fitted with ctrl or all, the relative-motion
+// cost coupling the follower to it -> Riccati (quadratic part cached between phase-grid steps,
 // linear terms every cycle) -> first control -> next Cartesian state -> IK -> joint limits and
-// per-cycle steps. Synergistic mode runs both arms, each relative to the other's latest
-// planned motion over the window (one Gauss-Seidel sweep per cycle). Tracking mode follows
-// given motions.
+// per-cycle steps. Synergistic mode runs both arms, each relative to the other's latest planned
+// motion over the window (one Gauss-Seidel sweep per cycle). Tracking mode follows given
+// motions.
 //
 // Objects are large (a model, two planners): give them static storage.
 template <typename S, int K, int P, int N, int NJ>
@@ -57,6 +58,14 @@ class Controller {
         }
       }
     }
+    const bool coupled = couples(config);
+    std::array<TaskFrame<S, D>, kSlots<P>> coupling_frames;
+    if (coupled) {
+      if (const Status s = resolve_relative_motion_frames(task, model_.relative, coupling_frames);
+          !is_ok(s)) {
+        return {s, 0, "relative-motion frames"};
+      }
+    }
     for (const Arm a : {Arm::Left, Arm::Right}) {
       if (!commands(config, a)) continue;
       std::array<TaskFrame<S, D>, kSlots<P>> frames;
@@ -64,11 +73,19 @@ class Controller {
       if (const Status s = resolve_frames(task, a, model, frames); !is_ok(s)) {
         return {s, 0, "task frames"};
       }
+      HorizonPlanner<S, K, P, N>& planner = planner_[index(a)];
       if (const Status s =
-              planner_[index(a)].bind_model(model, {frames.data(), model.frames}, model_.timing,
-                                            model_.tracking, config.horizon, config.control_period);
+              planner.bind_model(model, {frames.data(), model.frames}, model_.timing,
+                                 model_.tracking, config.horizon, config.control_period);
           !is_ok(s)) {
         return {s, 0, "binding the model to the task"};
+      }
+      if (!coupled) continue;
+      if (const Status s =
+              planner.couple(model_.relative, {coupling_frames.data(), model_.relative.frames},
+                             model_.tracking, a);
+          !is_ok(s)) {
+        return {s, 0, "binding the relative-motion model to the task"};
       }
     }
     return {finish_configure(config, chains), 0, "configuration"};
@@ -135,6 +152,9 @@ class Controller {
   [[nodiscard]] bool started() const { return started_; }
   // Whether the configured controller commands arm `a` (the follower, or both arms).
   [[nodiscard]] bool commands(Arm a) const { return configured_ && commands(config_, a); }
+  // Whether arm `a` runs the model's relative-motion cost (commanded, as fitted, a ctrl or all
+  // model).
+  [[nodiscard]] bool coupled(Arm a) const { return commands(a) && planner_[index(a)].coupled(); }
   [[nodiscard]] const Model& model() const { return model_; }
 
  private:
@@ -142,25 +162,38 @@ class Controller {
     return config.mode != ControlMode::LeaderFollower || a == config.follower;
   }
 
-  // Why `config` cannot run the model's coordination (nullptr: it can). Only the relative frames
-  // run online, so AsFitted refuses a relative-motion cost; both refuse an arm that would ignore
-  // the other one where the mode is about following it.
+  // Whether the follower runs the model's relative-motion cost, coupled to the leader. Only in
+  // leader-follower mode: in a synergistic pair each arm coupled to the other's last plan, one
+  // sweep per cycle, diverges at the fitted weights (docs/runtime.md, "Coordination"); that needs
+  // the stacked two-arm solve.
+  [[nodiscard]] bool couples(const Config& config) const {
+    return config.mode == ControlMode::LeaderFollower &&
+           config.coordination == OnlineCoordination::AsFitted && uses_relative_motion(model_);
+  }
+
+  // Why `config` cannot run the model's coordination (nullptr: it can): a synergistic pair with
+  // a relative-motion cost as fitted, or an arm that would ignore the other one where the mode is
+  // about following it, by neither a relative frame nor (as fitted) the relative-motion cost.
   [[nodiscard]] const char* coordination_refusal(const Config& config) const {
     if (config.coordination == OnlineCoordination::Independent) return nullptr;
-    if (config.coordination == OnlineCoordination::AsFitted && uses_relative_motion(model_)) {
-      return "coordination: the model's relative-motion cost (fitted with ctrl or all) is not run "
-             "online; coordination relative-frames leaves it out, independent runs the arms "
-             "alone";
+    if (couples(config)) return nullptr;
+    if (config.mode == ControlMode::Synergistic &&
+        config.coordination == OnlineCoordination::AsFitted && uses_relative_motion(model_)) {
+      return "coordination: the model's relative-motion cost (fitted with ctrl or all) runs "
+             "online in leader-follower mode only, not between two commanded arms; coordination "
+             "relative-frames leaves it out, independent runs the arms alone";
     }
     if (config.mode == ControlMode::LeaderFollower &&
         !uses_relative_frame(model_.of(config.follower))) {
-      return "coordination: the follower's model has no relative frame, so it would not follow "
-             "the leader; coordination independent runs it alone";
+      return "coordination: the follower's model has neither a relative frame nor (run as "
+             "fitted) a relative-motion cost, so it would not follow the leader; coordination "
+             "independent runs it alone";
     }
     if (config.mode == ControlMode::Synergistic && !uses_relative_frame(model_.of(Arm::Left)) &&
         !uses_relative_frame(model_.of(Arm::Right))) {
-      return "coordination: neither arm's model has a relative frame, so the arms would not "
-             "coordinate; coordination independent runs them alone";
+      return "coordination: neither arm's model has a relative frame nor (run as fitted) a "
+             "relative-motion cost, so the arms would not coordinate; coordination independent "
+             "runs them alone";
     }
     return nullptr;
   }
@@ -267,10 +300,10 @@ class Controller {
     return finished() ? CycleStatus::Finished : CycleStatus::Tracking;
   }
 
-  // Arm a's relative frame at each knot of its window: the leader at constant velocity, or the
-  // other arm's own latest plan (the right arm's from the last cycle for the left arm, the left
-  // arm's from this cycle for the right one: one Gauss-Seidel sweep per cycle, warm-started by
-  // the last).
+  // The other arm at each knot of arm a's window (its relative frame's origin and its
+  // relative-motion cost's): the leader at constant velocity, or the other arm's own latest plan
+  // (the right arm's from the last cycle for the left arm, the left arm's from this cycle for the
+  // right one: one Gauss-Seidel sweep per cycle, warm-started by the last).
   void predict_relative(Arm a, const LeaderEstimate<S>& leader) {
     const S step = planner_[index(a)].time_step();
     for (std::size_t i = 0; i < config_.horizon; ++i) {
@@ -334,7 +367,7 @@ class Controller {
   std::array<HorizonPlanner<S, K, P, N>, 2> planner_{};
   std::array<JointCommander<S, NJ>, 2> commander_{};
   std::array<State, 2> state_{};
-  std::array<State, kSlots<N>> relative_{};  // the planned arm's relative frame, knot by knot
+  std::array<State, kSlots<N>> relative_{};  // the other arm, knot by knot
   LeaderMonitor<S> leader_{};
   LinearSystem<S, Nx, D> period_{};
   Config config_{};

@@ -12,14 +12,14 @@ namespace birp::runtime {
 
 enum class ControlMode : std::uint8_t {
   LeaderFollower,  // the follower arm follows the leader's pose from the bus
-  Synergistic,     // both arms, each using the other's latest commanded state as its relative frame
+  Synergistic,     // both arms, each relative to the other's latest planned motion
   Tracking,        // both arms track pre-generated motions (no model evaluation)
 };
 
-// How much of the model's coordination the controller runs (docs/runtime.md, "Coordination").
-// The controller runs coordination in representation only (the relative frames); a model's
-// relative-motion cost (fitted with ctrl or all) is not run online. AsFitted refuses a model or
-// mode it cannot honour; the other two say explicitly what is left out.
+// How much of the model's coordination the controller runs (docs/runtime.md, "Coordination"):
+// in representation (the relative frames) and in control (the relative-motion cost of a model
+// fitted with ctrl or all, in leader-follower mode). AsFitted refuses a mode the model cannot
+// honour; the other two say explicitly what is left out.
 enum class OnlineCoordination : std::uint8_t {
   AsFitted,        // all the model's coordination, or configure() refuses
   RelativeFrames,  // the relative frames only: a relative-motion model's cost is left out

@@ -26,6 +26,13 @@ namespace birp::runtime {
 // leader predicted, or the other arm's own plan: roll_out_plan() makes it). force_refactorize
 // instead factorises the window at the knots' own precisions (the worst case). The first windows
 // are factorised by prime(), outside the cycle.
+//
+// couple() adds the relative-motion cost (control-level coordination, method.md section 6):
+// with the other arm's state x_o at a knot, sigma |x_l - x_r - mu_c|^2_{Q_c} is this arm's
+// tracking of x_o + mu_c (left arm) or x_o - mu_c (right arm) at the precision C = sigma Q_c.
+// Q + C depends on the phase only, like Q, so the grid windows stay valid; a knot's information
+// becomes Q_i mu_i + C_i (target_i - mu_i), Q_i the sum. Alternating the two coupled arms, each
+// from the other's latest plan, is block Gauss-Seidel on the stacked two-arm problem.
 template <typename S, int K, int P, int N>
 class HorizonPlanner {
  public:
@@ -42,6 +49,7 @@ class HorizonPlanner {
                                   const TrackingParameters<S>& tracking, std::size_t horizon,
                                   S control_period) {
     motion_ = {};
+    coupling_weight_ = S(0);
     if (const Status s =
             reference_.bind(model, frames, tracking.min_precision, tracking.max_precision);
         !is_ok(s)) {
@@ -61,11 +69,36 @@ class HorizonPlanner {
       if (!x.allFinite()) return Status::NonFinite;
     }
     if (const Status s = check_psd<S, Nx>(precision); !is_ok(s)) return s;
+    coupling_weight_ = S(0);
     motion_ = motion;
     motion_precision_ = precision;
     const S duration = time_step * static_cast<S>(motion.size() - 1);
     return prepare(time_step, duration, motion.size(), control_cost, horizon, control_period);
   }
+
+  // After bind_model(): this planner is arm `arm` of a pair coupled by the relative-motion model
+  // (c = x_left - x_right) bound to `frames`, weighted by tracking.sigma_ctrl (positive) and its
+  // precision bounded like the arm's. Undone by the next bind.
+  [[nodiscard]] Status couple(const PhaseModel<S, D, K, P>& relative_motion,
+                              std::span<const TaskFrame<S, D>> frames,
+                              const TrackingParameters<S>& tracking, Arm arm) {
+    coupling_weight_ = S(0);
+    forget_windows();
+    if (!ready_ || !motion_.empty()) return Status::InvalidArgument;
+    if (!std::isfinite(tracking.sigma_ctrl)) return Status::NonFinite;
+    if (!(tracking.sigma_ctrl > S(0))) return Status::InvalidArgument;
+    if (const Status s =
+            coupling_.bind(relative_motion, frames, tracking.min_precision, tracking.max_precision);
+        !is_ok(s)) {
+      return s;
+    }
+    if (coupling_.uses_relative_frame()) return Status::InvalidArgument;
+    coupling_weight_ = tracking.sigma_ctrl;
+    coupling_sign_ = arm == Arm::Left ? S(1) : S(-1);
+    return Status::Ok;
+  }
+
+  [[nodiscard]] bool coupled() const { return coupling_weight_ > S(0); }
 
   // Factorises the grid windows a cycle at `time` blends now (task start, outside the cycle).
   [[nodiscard]] Status prime(S time) {
@@ -79,11 +112,11 @@ class HorizonPlanner {
     return Status::Ok;
   }
 
-  // Plans from state x at `time` (s on the reference's clock) with the relative frame at knot i
-  // (time + i time_step()) at relative[i] ([x; xdot] of the other arm, ignored without a
-  // relative frame; at least horizon() of them). Writes the first control (an acceleration) and
-  // the reference at `time`; `refreshed` when the grid windows changed or the window was
-  // factorised whole.
+  // Plans from state x at `time` (s on the reference's clock) with the other arm at knot i
+  // (time + i time_step()) at relative[i] ([x; xdot]: the relative frame's origin and, coupled,
+  // the relative-motion cost's; ignored without either; at least horizon() of them). Writes the
+  // first control (an acceleration) and the reference at `time`; `refreshed` when the grid windows
+  // changed or the window was factorised whole.
   [[nodiscard]] Status plan(S time, const State& x, std::span<const State> relative,
                             Vec<S, D>& acceleration, State& reference, bool& refreshed,
                             bool force_refactorize = false) {
@@ -94,6 +127,10 @@ class HorizonPlanner {
       if (!relative[i].allFinite()) return Status::NonFinite;
       const S ahead = static_cast<S>(i) * step_;
       if (const Status s = reference_at(time + ahead, relative[i], mean_[i]); !is_ok(s)) return s;
+      if (const Status s = coupling_gap_at(time + ahead, relative[i], mean_[i], gap_[i]);
+          !is_ok(s)) {
+        return s;
+      }
     }
     reference = mean_[0];
     // The grid windows are kept current in every cycle, so that the worst case stays one
@@ -195,6 +232,7 @@ class HorizonPlanner {
     last_index_ = static_cast<long>(samples) - 1;
     horizon_ = horizon;
     hold_plan(S(0), State::Zero());
+    rolled_out_ = true;  // no plan to roll out yet
     control_cost_ = Mat<S, D, D>::Identity() * control_cost;
     // Spread a window's horizon - 1 Riccati steps over the cycles of one grid step, with a
     // cycle to spare.
@@ -223,26 +261,36 @@ class HorizonPlanner {
     return static_cast<std::size_t>(window) % kBuffers;
   }
 
-  // Q at a grid index, stored in a ring over the indices the blended and the prepared windows
-  // use (g to g + horizon + 1).
-  [[nodiscard]] Mat<S, Nx, Nx>& precision_at(long grid) {
-    return ring_[static_cast<std::size_t>(grid) % kSlots<N + 2>];
+  // Q and C at a grid index, stored in rings over the indices the blended and the prepared
+  // windows use (g to g + horizon + 1).
+  [[nodiscard]] static std::size_t ring_slot(long grid) {
+    return static_cast<std::size_t>(grid) % kSlots<N + 2>;
   }
+  [[nodiscard]] Mat<S, Nx, Nx>& precision_at(long grid) { return ring_[ring_slot(grid)]; }
+  [[nodiscard]] Mat<S, Nx, Nx>& coupling_at(long grid) { return coupling_ring_[ring_slot(grid)]; }
 
-  // Q at time t (s on the reference's clock; a motion's is constant).
-  [[nodiscard]] Status precision_at_time(S t, Mat<S, Nx, Nx>& out) const {
+  // Q (coupled: the sum with C) and C at time t (s on the reference's clock; a motion's Q is
+  // constant).
+  [[nodiscard]] Status precision_at_time(S t, Mat<S, Nx, Nx>& out, Mat<S, Nx, Nx>& coupling) const {
     if (!motion_.empty()) {
       out = motion_precision_;
       return Status::Ok;
     }
     PhaseWeights<S, K> w;
     if (const Status s = reference_.weights_at(t / duration_, w); !is_ok(s)) return s;
-    return reference_.precision(w, out);
+    if (const Status s = reference_.precision(w, out); !is_ok(s)) return s;
+    if (!coupled()) return Status::Ok;
+    if (const Status s = coupling_.weights_at(t / duration_, w); !is_ok(s)) return s;
+    if (const Status s = coupling_.precision(w, coupling); !is_ok(s)) return s;
+    coupling *= coupling_weight_;
+    out += coupling;
+    return out.allFinite() ? Status::Ok : Status::NonFinite;
   }
 
   [[nodiscard]] Status compute_precision(long grid) {
     const long clamped = grid > last_index_ ? last_index_ : grid;
-    return precision_at_time(static_cast<S>(clamped) * step_, precision_at(grid));
+    return precision_at_time(static_cast<S>(clamped) * step_, precision_at(grid),
+                             coupling_at(grid));
   }
 
   // The windows at grid steps `first` and `first + 1`, from the background preparation or, when
@@ -344,6 +392,10 @@ class HorizonPlanner {
       const long k = a + static_cast<long>(i);
       const Mat<S, Nx, Nx> q = (S(1) - f) * precision_at(k) + f * precision_at(k + (b - a));
       information_[i].noalias() = q * mean_[i];
+      if (coupled()) {
+        const Mat<S, Nx, Nx> c = (S(1) - f) * coupling_at(k) + f * coupling_at(k + (b - a));
+        information_[i].noalias() += c * gap_[i];
+      }
     }
   }
 
@@ -352,9 +404,13 @@ class HorizonPlanner {
     return factorize_tracking<S, Nx, D>(
         system_, control_cost_,
         [&](std::size_t i, Mat<S, Nx, Nx>& q) {
-          if (const Status s = precision_at_time(time + static_cast<S>(i) * step_, q); !is_ok(s))
+          Mat<S, Nx, Nx> c;
+          if (const Status s = precision_at_time(time + static_cast<S>(i) * step_, q, c);
+              !is_ok(s)) {
             return s;
+          }
           information_[i].noalias() = q * mean_[i];
+          if (coupled()) information_[i].noalias() += c * gap_[i];
           return Status::Ok;
         },
         out);
@@ -379,23 +435,39 @@ class HorizonPlanner {
     return Status::Ok;
   }
 
+  // Coupled: where the relative-motion cost wants the arm at time t, from the other arm's state
+  // there, relative to the arm's own reference `mean` (gap_ of the knot).
+  [[nodiscard]] Status coupling_gap_at(S t, const State& other_arm, const State& mean,
+                                       State& out) const {
+    if (!coupled()) return Status::Ok;
+    PhaseWeights<S, K> w;
+    if (const Status s = coupling_.weights_at(t / duration_, w); !is_ok(s)) return s;
+    out = other_arm + coupling_sign_ * coupling_.mean(w, State::Zero()) - mean;
+    return out.allFinite() ? Status::Ok : Status::NonFinite;
+  }
+
   PhaseReference<S, D, K, P> reference_{};
+  PhaseReference<S, D, K, P> coupling_{};  // the relative-motion model, when coupled
   std::span<const State> motion_{};
-  Mat<S, Nx, Nx> motion_precision_ = Mat<S, Nx, Nx>::Identity();
+  Mat<S, Nx, Nx> motion_precision_;  // with motion_
   std::array<Mat<S, Nx, Nx>, kSlots<N + 2>> ring_{};
+  std::array<Mat<S, Nx, Nx>, kSlots<N + 2>> coupling_ring_{};      // C by grid index, when coupled
   std::array<std::array<Step, kSlots<N - 1>>, kBuffers> steps_{};  // grid windows by buffer_of
   std::array<long, kBuffers> held_{-1, -1, -1};                    // the window each holds
   std::array<Step, kSlots<N - 1>> window_{};  // this cycle's: blended or factorised at the knots
   std::array<State, kSlots<N>> mean_{};
+  std::array<State, kSlots<N>> gap_{};  // coupled: the relative-motion target - mean_, by knot
   std::array<State, kSlots<N>> information_{};
   std::array<State, kSlots<N>> planned_{};  // the rolled-out plan, knot by knot from planned_time_
   S planned_time_ = S(0);
-  State plan_start_ = State::Zero();  // the last plan()'s state and time
+  State plan_start_;  // the last plan()'s state and time
   S plan_time_ = S(0);
-  bool rolled_out_ = false;  // planned_ is the last plan()'s
+  bool rolled_out_ = true;  // planned_ is the last plan()'s (or there is none)
   LinearSystem<S, Nx, D> system_{};
-  Mat<S, D, D> control_cost_ = Mat<S, D, D>::Identity();
-  Mat<S, Nx, Nx> value_ = Mat<S, Nx, Nx>::Zero();  // the preparation's running P
+  Mat<S, D, D> control_cost_;  // from prepare()
+  S coupling_weight_ = S(0);   // sigma_ctrl when coupled, else 0
+  S coupling_sign_ = S(1);     // +1 for the left arm (c = x_left - x_right), -1 for the right
+  Mat<S, Nx, Nx> value_;       // the preparation's running P, from begin_preparation()
   S step_ = S(0.01);
   S duration_ = S(1);
   long last_index_ = 1;

@@ -9,12 +9,16 @@ namespace {
 using birp::testing::AllocationScope;
 
 // 30 000 cycles (30 s at 1 kHz) with a moving leader, jumps, NaN samples and a stale stretch:
-// not one heap allocation, and the counts show that those branches ran.
+// not one heap allocation, and the counts show that those branches ran. A follower runs the
+// model's relative-motion cost too (as fitted; without it a cycle runs a subset of the same
+// code); a synergistic pair runs the relative frames.
 void run_without_allocating(ControlMode mode) {
   testing::CuriControllerFixture f;
   f.config.mode = mode;
   f.config.horizon = 50;
+  if (mode == ControlMode::Synergistic) f.config.coordination = OnlineCoordination::RelativeFrames;
   ASSERT_EQ(f.configure(testing::golden_blob()).status, Status::Ok);
+  ASSERT_EQ(f.controller->coupled(Arm::Left), mode == ControlMode::LeaderFollower);
   ASSERT_EQ(f.controller->start(f.input), Status::Ok);
   const Vec<double, 3> base = f.task.start[index(Arm::Right)].origin.head<3>();
   const Vec<double, 3> nan(std::numeric_limits<double>::quiet_NaN(), 0, 0);

@@ -30,9 +30,7 @@ struct CuriControllerFixture {
 
   CuriControllerFixture() {
     EXPECT_EQ(make_curi_chains({}, chains), Status::Ok);
-    config.follower = Arm::Left;
-    // The golden model also has a relative-motion cost, which the controller does not run.
-    config.coordination = OnlineCoordination::RelativeFrames;
+    config.follower = Arm::Left;  // the golden model's relative-motion cost runs too (as fitted)
     config.horizon = 25;
     for (const Arm a : {Arm::Left, Arm::Right}) {
       RigidTransform<double> pose;

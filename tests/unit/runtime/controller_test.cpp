@@ -40,13 +40,16 @@ TEST(Controller, RefusesACorruptBlobAndNeverStarts) {
 TEST(Controller, RefusesTasksMissingAFrameTheModelNeeds) {
   CuriControllerFixture f;
   f.config.mode = ControlMode::Synergistic;  // the right arm's model needs object 1
+  f.config.coordination = OnlineCoordination::RelativeFrames;
   f.task.object_count = 1;
   EXPECT_EQ(f.configure(testing::golden_blob()).status, Status::InvalidArgument);
 }
 
 // The golden model is an `all` model: its left arm has a relative frame, its right arm none, and
-// it has a relative-motion cost. The controller runs only the relative frames, so each mode and
-// coordination it cannot honour is refused, naming why.
+// it has a relative-motion cost. As fitted, both followers run (the right one by the cost alone)
+// and a synergistic pair is refused (the cost runs between a follower and its leader only);
+// without the cost, the right follower would ignore its leader and is refused; each refusal
+// names why, and independent arms are always taken.
 TEST(Controller, RefusesCoordinationItCannotRun) {
   struct Case {
     ControlMode mode;
@@ -55,12 +58,13 @@ TEST(Controller, RefusesCoordinationItCannotRun) {
     const char* refusal;  // nullptr: accepted
   };
   const std::vector<Case> cases{
-      {ControlMode::LeaderFollower, Arm::Left, OnlineCoordination::AsFitted,
-       "relative-motion cost"},
-      {ControlMode::Synergistic, Arm::Left, OnlineCoordination::AsFitted, "relative-motion cost"},
+      {ControlMode::LeaderFollower, Arm::Left, OnlineCoordination::AsFitted, nullptr},
+      {ControlMode::LeaderFollower, Arm::Right, OnlineCoordination::AsFitted, nullptr},
+      {ControlMode::Synergistic, Arm::Left, OnlineCoordination::AsFitted,
+       "runs online in leader-follower mode only"},
       {ControlMode::LeaderFollower, Arm::Left, OnlineCoordination::RelativeFrames, nullptr},
       {ControlMode::LeaderFollower, Arm::Right, OnlineCoordination::RelativeFrames,
-       "the follower's model has no relative frame"},
+       "the follower's model has neither a relative frame nor"},
       {ControlMode::Synergistic, Arm::Left, OnlineCoordination::RelativeFrames, nullptr},
       {ControlMode::LeaderFollower, Arm::Right, OnlineCoordination::Independent, nullptr},
       {ControlMode::Synergistic, Arm::Left, OnlineCoordination::Independent, nullptr},
@@ -82,13 +86,15 @@ TEST(Controller, RefusesCoordinationItCannotRun) {
     }
   }
   EXPECT_STREQ(coordination_name(CuriControllerFixture().controller->model()), "none");
-  CuriControllerFixture f;  // RelativeFrames
+  CuriControllerFixture f;  // as fitted
   ASSERT_EQ(f.configure(testing::golden_blob()).status, Status::Ok);
   EXPECT_STREQ(coordination_name(f.controller->model()), "all");
 }
 
-// With the left arm's relative frame turned into a second end frame no arm observes the other:
-// synergistic mode would run two independent arms, so only Independent takes it.
+// With the left arm's relative frame turned into a second end frame the model is `ctrl`: no arm
+// observes the other, so synergistic mode without the relative-motion cost would run two
+// independent arms: only Independent takes it (AsFitted: the cost does not run between two
+// commanded arms).
 TEST(Controller, RefusesSynergisticArmsThatWouldNotCoordinate) {
   auto blob = testing::golden_blob();
   const std::size_t left_relative =
@@ -98,6 +104,7 @@ TEST(Controller, RefusesSynergisticArmsThatWouldNotCoordinate) {
   birp::testing::fix_checksum(blob);
   CuriControllerFixture f;
   f.config.mode = ControlMode::Synergistic;
+  f.config.coordination = OnlineCoordination::RelativeFrames;
   const BlobReport report = f.configure(blob);
   EXPECT_EQ(report.status, Status::InvalidArgument);
   EXPECT_NE(std::string(report.field).find("neither arm's model has a relative frame"),
@@ -106,6 +113,46 @@ TEST(Controller, RefusesSynergisticArmsThatWouldNotCoordinate) {
   EXPECT_STREQ(coordination_name(f.controller->model()), "ctrl");
   f.config.coordination = OnlineCoordination::Independent;
   EXPECT_EQ(f.configure(blob).status, Status::Ok);
+  f.config.coordination = OnlineCoordination::AsFitted;
+  EXPECT_EQ(f.configure(blob).status, Status::InvalidArgument);
+}
+
+// Control-level coordination in leader-follower mode: the golden model's right arm has no
+// relative frame, so as fitted only the relative-motion cost couples it to the leader. Moved by
+// 5 cm, the leader moves the coupled follower the same way after 0.6 s (by 29 %, its own frames
+// pulling it back); the independent follower does not move at all.
+TEST(Controller, ACtrlFollowerIsCoupledToTheMeasuredLeader) {
+  const auto follower_end = [](OnlineCoordination coordination, const Vec<double, 3>& shift) {
+    CuriControllerFixture f;
+    f.config.follower = Arm::Right;
+    f.config.coordination = coordination;
+    EXPECT_EQ(f.configure(testing::golden_blob()).status, Status::Ok);
+    EXPECT_EQ(f.controller->coupled(Arm::Right), coordination == OnlineCoordination::AsFitted);
+    EXPECT_EQ(f.controller->start(f.input), Status::Ok);
+    Vec<double, 3> leader = f.task.start[index(Arm::Left)].origin.head<3>() + shift;
+    CycleOutput<double, 3, 7> out;
+    for (int i = 0; i < 600; ++i) {
+      out = f.step(&leader);
+      EXPECT_NE(out.status, CycleStatus::HoldingNonFinite);
+    }
+    EXPECT_EQ(out.status, CycleStatus::Tracking);
+    return Vec<double, 3>(out.arm[index(Arm::Right)].commanded.head<3>());
+  };
+  const Vec<double, 3> shift(0.0, 0.05, 0.0);
+  for (const OnlineCoordination coordination :
+       {OnlineCoordination::AsFitted, OnlineCoordination::Independent}) {
+    const bool coupled = coordination == OnlineCoordination::AsFitted;
+    SCOPED_TRACE(coupled ? "as fitted" : "independent");
+    const Vec<double, 3> moved =
+        follower_end(coordination, shift) - follower_end(coordination, Vec<double, 3>::Zero());
+    if (coupled) {
+      EXPECT_GT(moved.dot(shift) / shift.squaredNorm(), 0.15) << moved.transpose();
+      std::printf("coupled follower moved %.1f mm with the leader's 50 mm\n",
+                  1e3 * moved.dot(shift) / shift.norm());
+    } else {
+      EXPECT_EQ(moved, (Vec<double, 3>::Zero()));
+    }
+  }
 }
 
 TEST_F(ControllerTest, WaitsForTheLeaderThenTracks) {
@@ -236,6 +283,7 @@ TEST_F(ControllerTest, RefreshesTheQuadraticPartOncePerGridStep) {
 TEST(ControllerModes, SynergisticCommandsBothArms) {
   CuriControllerFixture f;
   f.config.mode = ControlMode::Synergistic;
+  f.config.coordination = OnlineCoordination::RelativeFrames;
   ASSERT_EQ(f.configure(testing::golden_blob()).status, Status::Ok);
   ASSERT_EQ(f.controller->start(f.input), Status::Ok);
   CycleOutput<double, 3, 7> out;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <birp/coordinated_tracking.hpp>
 #include <birp/model_blob_reader.hpp>
 #include <birp/task_parameters.hpp>
 
@@ -26,25 +27,50 @@ std::vector<State> at_constant_velocity(const State& relative, double step) {
   return knots;
 }
 
+// The golden model's arms bound to a task (the left one unless told), coupled by its
+// relative-motion cost when `coupled`.
 struct PlannerSetup {
   std::unique_ptr<BimanualModel<double, 3, 8, 4>> model =
       std::make_unique<BimanualModel<double, 3, 8, 4>>();
-  std::array<TaskFrame<double, 3>, 4> frames{};
+  TaskParameters<double, 3> task;
+  bool coupled = false;
 
   PlannerSetup() {
     const auto blob = testing::golden_blob();
     EXPECT_EQ((read_model_blob<double, 3, 8, 4>(blob, *model).status), Status::Ok);
-    TaskParameters<double, 3> task;
     task.start = {TaskFrame<double, 3>::at({0.8, 0.3, 1.1}),
                   TaskFrame<double, 3>::at({0.8, -0.3, 1.1})};
     task.end = {TaskFrame<double, 3>::at({0.7, 0.1, 1.2}),
                 TaskFrame<double, 3>::at({0.7, -0.1, 1.2})};
-    EXPECT_EQ(resolve_frames(task, Arm::Left, model->of(Arm::Left), frames), Status::Ok);
+    task.objects[1] = TaskFrame<double, 3>::at({0.7, -0.2, 1.0});  // the right arm's
+    task.object_count = 2;
   }
 
-  [[nodiscard]] Status bind(Planner& planner, std::size_t horizon) const {
-    return planner.bind_model(model->of(Arm::Left), {frames.data(), model->of(Arm::Left).frames},
-                              model->timing, model->tracking, horizon, 0.001);
+  [[nodiscard]] Status bind(Planner& planner, std::size_t horizon, Arm arm = Arm::Left) const {
+    std::array<TaskFrame<double, 3>, 4> frames{};
+    const auto& phase_model = model->of(arm);
+    if (const Status s = resolve_frames(task, arm, phase_model, frames); !is_ok(s)) return s;
+    if (const Status s = planner.bind_model(phase_model, {frames.data(), phase_model.frames},
+                                            model->timing, model->tracking, horizon, 0.001);
+        !is_ok(s) || !coupled) {
+      return s;
+    }
+    if (const Status s = resolve_relative_motion_frames(task, model->relative, frames); !is_ok(s))
+      return s;
+    return planner.couple(model->relative, {frames.data(), model->relative.frames}, model->tracking,
+                          arm);
+  }
+
+  // A frame's precision and mean at time t through a reference bound like the planner's.
+  [[nodiscard]] PhaseReference<double, 3, 8, 4> reference(Arm arm) const {
+    std::array<TaskFrame<double, 3>, 4> frames{};
+    const auto& phase_model = model->of(arm);
+    EXPECT_EQ(resolve_frames(task, arm, phase_model, frames), Status::Ok);
+    PhaseReference<double, 3, 8, 4> out;
+    EXPECT_EQ(out.bind(phase_model, {frames.data(), phase_model.frames},
+                       model->tracking.min_precision, model->tracking.max_precision),
+              Status::Ok);
+    return out;
   }
 };
 
@@ -99,13 +125,16 @@ PlannerRun expect_equal_to_fresh(const PlannerSetup& setup, std::size_t horizon,
 // the phase gets there, gives exactly the controls of a planner that factorises the window
 // from scratch in that cycle.
 TEST(HorizonPlanner, BackgroundFactorisationEqualsFactorisingFromScratch) {
-  const PlannerSetup setup;
+  PlannerSetup setup;
   const State relative = (State() << 0.8, -0.3, 1.1, 0.05, 0.0, -0.02).finished();
-  for (const std::size_t horizon : {2U, 25U, 100U}) {
-    SCOPED_TRACE(horizon);
-    EXPECT_GT(
-        expect_equal_to_fresh(setup, horizon, relative, 7, [](int) { return false; }).refreshes,
-        10);
+  for (const bool coupled : {false, true}) {
+    setup.coupled = coupled;
+    for (const std::size_t horizon : {2U, 25U, 100U}) {
+      SCOPED_TRACE(::testing::Message() << "horizon " << horizon << (coupled ? ", coupled" : ""));
+      EXPECT_GT(
+          expect_equal_to_fresh(setup, horizon, relative, 7, [](int) { return false; }).refreshes,
+          10);
+    }
   }
 }
 
@@ -158,12 +187,8 @@ TEST(HorizonPlanner, BackgroundWorkIsAlwaysReadyInTime) {
 // exact one here, 4.7e-3 of it, and jumped by as much at every grid step.)
 TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
   const PlannerSetup setup;
-  const auto& model = setup.model->of(Arm::Left);
   const TrackingParameters<double>& tracking = setup.model->tracking;
-  PhaseReference<double, 3, 8, 4> reference;
-  ASSERT_EQ(reference.bind(model, {setup.frames.data(), model.frames}, tracking.min_precision,
-                           tracking.max_precision),
-            Status::Ok);
+  const PhaseReference<double, 3, 8, 4> reference = setup.reference(Arm::Left);
   const double dt = setup.model->timing.time_step;
   const double duration = setup.model->timing.duration;
   const std::size_t horizon = 30;
@@ -257,6 +282,104 @@ TEST(HorizonPlanner, KnotsTakeTheirPrecisionAndTheirMeanAtTheSamePhase) {
   beyond.head<3>() += 2.0 * dt * beyond.tail<3>();
   EXPECT_LT((planner->planned_at(t + static_cast<double>(horizon + 1) * dt) - beyond).norm(), 1e-7);
   EXPECT_EQ(planner->planned_at(t - dt), State(solution.states[0]));
+}
+
+// Two coupled planners at one time, each planning from the other's rolled-out plan in turn (the
+// synergistic controller's one sweep per cycle, repeated): block Gauss-Seidel on the stacked
+// two-arm problem, whose fixed point is that problem's optimum, solved here in batch (12 states,
+// Q_X and q_X from coordinated_tracking_*). The relative frames' weights are set to 0 so that
+// each arm's own reference does not depend on the other (the stacked problem stays quadratic).
+// Exact (refactorised) and cached windows alike, off the grid.
+TEST(HorizonPlanner, CoupledArmsTakingTurnsReachTheStackedProblemsOptimum) {
+  PlannerSetup setup;
+  setup.coupled = true;
+  for (auto& arm : setup.model->arm) {
+    for (std::size_t j = 0; j < arm.frames; ++j) {
+      if (arm.frame[j].kind == FrameKind::Relative) arm.frame[j].weight = 0.0;
+    }
+  }
+  ASSERT_GT(setup.model->tracking.sigma_ctrl, 0.0);
+  const double dt = setup.model->timing.time_step;
+  const double duration = setup.model->timing.duration;
+  const std::size_t horizon = 20;
+  const double t = 40.3 * dt;
+  const std::array<State, 2> x0{(State() << 0.82, 0.28, 1.1, 0.05, -0.02, 0.01).finished(),
+                                (State() << 0.78, -0.31, 1.12, 0.0, 0.03, -0.02).finished()};
+
+  PhaseReference<double, 3, 8, 4> relative_motion;
+  std::array<TaskFrame<double, 3>, 4> frames{};
+  ASSERT_EQ(resolve_relative_motion_frames(setup.task, setup.model->relative, frames), Status::Ok);
+  ASSERT_EQ(relative_motion.bind(
+                setup.model->relative, {frames.data(), setup.model->relative.frames},
+                setup.model->tracking.min_precision, setup.model->tracking.max_precision),
+            Status::Ok);
+  const std::array<PhaseReference<double, 3, 8, 4>, 2> own{setup.reference(Arm::Left),
+                                                           setup.reference(Arm::Right)};
+  LinearSystem<double, 6, 3> system;
+  ASSERT_EQ((make_double_integrator<double, 3>(dt, system)), Status::Ok);
+  const LinearSystem<double, 12, 6> stacked = stack_systems(system, system);
+  birp::testing::BatchTrackingProblem problem;
+  problem.A = stacked.A;
+  problem.B = stacked.B;
+  problem.R = setup.model->tracking.control_cost * Eigen::MatrixXd::Identity(6, 6);
+  problem.x0 = (Vec<double, 12>() << x0[0], x0[1]).finished();
+  for (std::size_t i = 0; i < horizon; ++i) {
+    const double phase = (t + static_cast<double>(i) * dt) / duration;
+    std::array<Mat<double, 6, 6>, 3> q;
+    std::array<State, 3> information;
+    for (std::size_t m = 0; m < 3; ++m) {
+      const PhaseReference<double, 3, 8, 4>& reference = m < 2 ? own[m] : relative_motion;
+      PhaseWeights<double, 8> w;
+      ASSERT_EQ(reference.weights_at(phase, w), Status::Ok);
+      ASSERT_EQ(reference.precision(w, q[m]), Status::Ok);
+      information[m] = q[m] * reference.mean(w, State::Zero());
+    }
+    Mat<double, 12, 12> precision;
+    Vec<double, 12> info;
+    ASSERT_EQ((coordinated_tracking_target<double, 6>(
+                  q[0], information[0], q[1], information[1], q[2], information[2],
+                  setup.model->tracking.sigma_ctrl, precision, info)),
+              Status::Ok);
+    problem.Q.emplace_back(precision);
+    problem.q.emplace_back(info);
+  }
+  const birp::testing::BatchTrackingSolution want = birp::testing::solve_batch_tracking(problem);
+
+  for (const bool force : {true, false}) {
+    SCOPED_TRACE(force ? "refactorised" : "cached");
+    std::array<std::unique_ptr<Planner>, 2> planner{std::make_unique<Planner>(),
+                                                    std::make_unique<Planner>()};
+    for (const Arm a : {Arm::Left, Arm::Right}) {
+      ASSERT_EQ(setup.bind(*planner[index(a)], horizon, a), Status::Ok);
+      ASSERT_EQ(planner[index(a)]->prime(t), Status::Ok);
+      planner[index(a)]->hold_plan(t, x0[index(a)]);
+    }
+    std::vector<State> other_arm(horizon);
+    std::array<Vec<double, 3>, 2> control{Vec<double, 3>::Zero(), Vec<double, 3>::Zero()};
+    int sweeps = 0;
+    for (double change = 1.0; change > 1e-12 && sweeps < 5000; ++sweeps) {
+      change = 0.0;
+      for (const Arm a : {Arm::Left, Arm::Right}) {
+        for (std::size_t i = 0; i < horizon; ++i)
+          other_arm[i] = planner[index(other(a))]->planned_at(t + static_cast<double>(i) * dt);
+        State reference;
+        bool refreshed = false;
+        const Vec<double, 3> before = control[index(a)];
+        ASSERT_EQ(planner[index(a)]->plan(t, x0[index(a)], other_arm, control[index(a)], reference,
+                                          refreshed, force),
+                  Status::Ok);
+        ASSERT_EQ(planner[index(a)]->roll_out_plan(), Status::Ok);
+        change = sweeps == 0 ? 1.0 : std::max(change, (control[index(a)] - before).norm());
+      }
+    }
+    const Vec<double, 6> first = (Vec<double, 6>() << control[0], control[1]).finished();
+    const double tolerance = force ? 1e-7 : 2e-3;  // cached (Q blended): 4.2e-4 measured
+    EXPECT_LT((first - want.controls[0]).norm(), tolerance * (1 + want.controls[0].norm()))
+        << first.transpose() << " vs " << want.controls[0].transpose();
+    std::printf("%s: %d sweeps, first controls %.3g from the stacked optimum's (relative)\n",
+                force ? "refactorised" : "cached", sweeps,
+                (first - want.controls[0]).norm() / want.controls[0].norm());
+  }
 }
 
 // Time that goes back or jumps ahead (to the end of the grid and back, a step back, a leap):

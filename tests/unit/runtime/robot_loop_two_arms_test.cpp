@@ -53,6 +53,7 @@ struct TwoArmRig {
   explicit TwoArmRig(std::unique_ptr<ArmBench> right_bench = std::make_unique<ArmBench>(Arm::Right))
       : right(std::move(right_bench)) {
     fixture.config.mode = ControlMode::Synergistic;
+    fixture.config.coordination = OnlineCoordination::RelativeFrames;
     fixture.config.control_period = 0.004;
     EXPECT_EQ(fixture.configure(testing::golden_blob()).status, Status::Ok);
     config.cycle_period_ns = 4'000'000;
