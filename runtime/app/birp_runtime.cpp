@@ -106,10 +106,14 @@ bool task_covers_arm(const CuriController::Model::Phase& model, Arm f, const Run
   return ok;
 }
 
+// The commanded arms' models and, where a follower runs it, the relative-motion model (its
+// relative_start and relative_end need both arms' starts and ends).
 bool task_covers_model(const CuriController& controller, const RuntimeOptions& o) {
   bool ok = true;
   for (const Arm f : {Arm::Left, Arm::Right}) {
-    if (commands(o, f)) ok = task_covers_arm(controller.model().of(f), f, o) && ok;
+    if (!commands(o, f)) continue;
+    ok = task_covers_arm(controller.model().of(f), f, o) && ok;
+    if (controller.coupled(f)) ok = task_covers_arm(controller.model().relative, f, o) && ok;
   }
   return ok;
 }

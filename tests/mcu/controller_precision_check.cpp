@@ -1,10 +1,12 @@
 // The compact configuration's float controller against the same controller in double: the same
 // golden blob, task, arms and leader samples (made in double, rounded to float for the float
-// one), the same cycles in leader-follower and synergistic mode, compared cycle by cycle.
+// one), the same cycles in leader-follower mode (with and without the relative-motion cost) and
+// synergistic mode, compared cycle by cycle.
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <birp/serial_chain.hpp>
 
@@ -28,25 +30,26 @@ struct Differences {
 };
 
 template <typename S>
-[[nodiscard]] bool start(runtime::ControlMode mode) {
+[[nodiscard]] bool start(runtime::ControlMode mode, runtime::OnlineCoordination coordination) {
   auto& controller = g_controller<S, K, P, N>;
   Setup<S, K, P, N>& setup = g_setup<S, K, P, N>;
   if (!is_ok(setup.make())) return false;
   typename ImageController<S, K, P, N>::Config config = setup.config;
   config.mode = mode;
   config.follower = Arm::Left;
-  config.coordination = runtime::OnlineCoordination::RelativeFrames;  // no relative-motion cost
+  config.coordination = coordination;
   if (!is_ok(controller.configure(kGoldenModelBlob, setup.task, config, setup.chains).status))
     return false;
-  return is_ok(controller.start(setup.input));
+  const bool coupled = coordination == runtime::OnlineCoordination::AsFitted;
+  return controller.coupled(Arm::Left) == coupled && is_ok(controller.start(setup.input));
 }
 
 [[nodiscard]] double max_abs(const Vec<double, 3>& v) {
   return v.cwiseAbs().maxCoeff();
 }
 
-void compare(runtime::ControlMode mode, Differences& d) {
-  if (!start<float>(mode) || !start<double>(mode)) {
+void compare(runtime::ControlMode mode, runtime::OnlineCoordination coordination, Differences& d) {
+  if (!start<float>(mode, coordination) || !start<double>(mode, coordination)) {
     d.tracking = false;
     return;
   }
@@ -110,12 +113,20 @@ void check_controller_precision(Checker& checker) {
   const runtime::ControllerConfig<double, kJoints> config;
   const double u = std::numeric_limits<float>::epsilon() / 2;
   const double chain = static_cast<double>(config.horizon) * 6 * u;
-  for (const auto mode :
-       {runtime::ControlMode::LeaderFollower, runtime::ControlMode::Synergistic}) {
+  using runtime::ControlMode;
+  using runtime::OnlineCoordination;
+  const std::pair<ControlMode, OnlineCoordination> runs[] = {
+      {ControlMode::LeaderFollower, OnlineCoordination::RelativeFrames},
+      {ControlMode::LeaderFollower, OnlineCoordination::AsFitted},  // coupled to the leader
+      {ControlMode::Synergistic, OnlineCoordination::RelativeFrames}};
+  for (const auto& [mode, coordination] : runs) {
     Differences d;
-    compare(mode, d);
-    const bool synergistic = mode == runtime::ControlMode::Synergistic;
-    print(synergistic ? "synergistic" : "leader-follower");
+    compare(mode, coordination, d);
+    const bool synergistic = mode == ControlMode::Synergistic;
+    print(synergistic ? "synergistic"
+                      : (coordination == OnlineCoordination::AsFitted
+                             ? "leader-follower, coupled by the relative-motion cost"
+                             : "leader-follower"));
     print(": positions up to ");
     print_scientific(d.magnitude);
     print(" m\n");

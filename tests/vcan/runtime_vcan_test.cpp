@@ -528,6 +528,11 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
   };
   const std::vector<Case> cases{
       {runtime_command(corrupt, {"--start-left 0.6,0.2,1.0"}), "is not a valid model blob"},
+      // As fitted the right follower runs the relative-motion cost, whose frames need both
+      // arms' starts and ends.
+      {runtime_command(good,
+                       {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1"}),
+       "error: the model uses this frame: give --start-left"},
       {runtime_command(good, {"--start-right 0.6,-0.2,1.0", "--object 0.7,0,1", "--object 0.7,0,1",
                               "--coordination relative-frames"}),
        "the model (coordination all) does not fit this task or configuration (leader-follower, "

@@ -5,6 +5,7 @@
 #include <drivers/nmt.hpp>
 #include <drivers/socket_can_bus.hpp>
 #include <string>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -36,7 +37,9 @@ inline std::string output_path(const std::string& name) {
 // Fast local storage for recordings written while the bus is busy ($TMPDIR, else /tmp).
 inline std::string local_path(const std::string& name) {
   const char* tmp = std::getenv("TMPDIR");
-  return std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/" + name;
+  // The process in the name: shards of a test program may share the host's /tmp.
+  return std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/" +
+         std::to_string(getpid()) + "-" + name;
 }
 
 inline drivers::SocketCanBus open_vcan(bool fd = false) {

@@ -40,9 +40,10 @@ template <typename S, int N>
   for (int i = 0; i < N; ++i) {
     for (int j = 0; j < N; ++j) {
       const S magnitude = std::abs(m(i, j));
+      if (std::isnan(magnitude)) return false;
       const S difference = std::abs(m(i, j) - m(j, i));
-      if (!(magnitude <= scale)) scale = magnitude;
-      if (!(difference <= asymmetry)) asymmetry = difference;
+      if (magnitude > scale) scale = magnitude;
+      if (difference > asymmetry) asymmetry = difference;
     }
   }
   return asymmetry <= S(64) * Eigen::NumTraits<S>::epsilon() * scale;

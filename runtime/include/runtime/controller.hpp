@@ -191,9 +191,8 @@ class Controller {
     }
     if (config.mode == ControlMode::Synergistic && !uses_relative_frame(model_.of(Arm::Left)) &&
         !uses_relative_frame(model_.of(Arm::Right))) {
-      return "coordination: neither arm's model has a relative frame nor (run as fitted) a "
-             "relative-motion cost, so the arms would not coordinate; coordination independent "
-             "runs them alone";
+      return "coordination: neither arm's model has a relative frame, so the arms would not "
+             "coordinate; coordination independent runs them alone";
     }
     return nullptr;
   }

@@ -58,6 +58,7 @@ class JointCommander {
 
   // The targets for a tool position, from the current targets; nothing changes until commit().
   [[nodiscard]] Status command(const Vec<S, 3>& position, JointCommand<S, NJ>& out) const {
+    if (!configured_) return Status::InvalidArgument;
     IkResult<S, NJ> ik;
     const Status status = solve_ik(chain_, IkTarget<S>::at(position), targets_, options_, ik);
     if (status != Status::Ok && status != Status::Unreachable) return status;

@@ -1,4 +1,5 @@
 #include <limits>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -79,6 +80,26 @@ TEST(Cholesky, HandlesBadlyScaledDiagonals) {
   const Mat<double, 2, 2> m = Vec<double, 2>(1e8, 1e-8).asDiagonal();
   ASSERT_EQ(factor.compute(m), Status::Ok);
   EXPECT_NEAR(factor.solve(Vec<double, 2>(1e8, 1e-8))[1], 1.0, 1e-12);
+}
+
+// Symmetric to a tolerance relative to the largest entry; a NaN anywhere (on the diagonal, off
+// it, first or last) is never symmetric.
+TEST(Symmetry, ToleratesRoundOffAndRefusesAsymmetryAndNaN) {
+  Mat<double, 3, 3> m;
+  m << 4, 1, 2, 1, 5, 3, 2, 3, 6;
+  EXPECT_TRUE((is_symmetric<double, 3>(m)));
+  Mat<double, 3, 3> rounded = 1e6 * m;
+  rounded(0, 2) += 1e-9;  // within 64 eps of the largest entry (8.5e-8)
+  EXPECT_TRUE((is_symmetric<double, 3>(rounded)));
+  Mat<double, 3, 3> skewed = m;
+  skewed(0, 2) += 1e-6;
+  EXPECT_FALSE((is_symmetric<double, 3>(skewed)));
+  for (const auto& [i, j] : {std::pair{0, 0}, std::pair{1, 1}, std::pair{0, 1}, std::pair{2, 2}}) {
+    Mat<double, 3, 3> bad = m;
+    bad(i, j) = std::numeric_limits<double>::quiet_NaN();
+    bad(j, i) = bad(i, j);
+    EXPECT_FALSE((is_symmetric<double, 3>(bad))) << i << ", " << j;
+  }
 }
 
 TEST(PositiveSemidefinite, AcceptsSingularRejectsIndefinite) {
