@@ -65,11 +65,14 @@ endforeach()
 # emulated Cortex-A53) with the cross-built programs and the VM's own can-utils. Labelled
 # vm-arm64, not vcan: the cross test presets leave out vcan, the tests of the host's architecture.
 if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
-  add_test(NAME vm-arm64.runtime
-           COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 900 --share ${BIRP_VCAN_OUTPUT} --
-                   $<TARGET_FILE:vcan_runtime_tests>
-           WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
-  set_tests_properties(vm-arm64.runtime PROPERTIES LABELS vm-arm64 TIMEOUT 900)
+  foreach(shard 0 1)  # side by side, as on the host
+    add_test(NAME vm-arm64.runtime_shard${shard}
+             COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 900 --share ${BIRP_VCAN_OUTPUT} --
+                     env GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${shard}
+                     $<TARGET_FILE:vcan_runtime_tests>
+             WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
+    set_tests_properties(vm-arm64.runtime_shard${shard} PROPERTIES LABELS vm-arm64 TIMEOUT 900)
+  endforeach()
   # Again with the programs of the arm64 packages (install.packages unpacks them): what a
   # controller gets from apt is what runs the loop. The two-arm box run is left to the build's
   # programs above (the same code; its minute in the emulated VM does not fit CI's budget twice).
