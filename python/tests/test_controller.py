@@ -115,5 +115,5 @@ def test_a_ctrl_follower_runs_coupled_to_the_leader_and_is_refused_without_its_c
     shift = np.array([0.0, 0.05, 0.0])
     coupled = follower_end("as-fitted", shift) - follower_end("as-fitted", 0 * shift)
     alone = follower_end("independent", shift) - follower_end("independent", 0 * shift)
-    assert coupled @ shift / (shift @ shift) > 0.1, coupled
+    assert coupled @ shift / (shift @ shift) > 0.3, coupled  # 0.55 measured
     assert np.linalg.norm(alone) < 1e-9, alone

@@ -31,8 +31,8 @@ void symmetrize(Mat<S, N, N>& m) {
   }
 }
 
-// Loops rather than Eigen's unrolled expressions: a sixth of the code on a microcontroller. A
-// NaN anywhere makes the matrix not symmetric.
+// Loops rather than Eigen's unrolled expressions, which took 948 B of text for 6 x 6 on the
+// Cortex-M4F. A NaN anywhere makes the matrix not symmetric.
 template <typename S, int N>
 [[nodiscard]] bool is_symmetric(const Mat<S, N, N>& m) {
   S scale = S(1);

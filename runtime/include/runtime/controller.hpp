@@ -167,8 +167,12 @@ class Controller {
   // sweep per cycle, diverges at the fitted weights (docs/runtime.md, "Coordination"); that needs
   // the stacked two-arm solve.
   [[nodiscard]] bool couples(const Config& config) const {
-    return config.mode == ControlMode::LeaderFollower &&
-           config.coordination == OnlineCoordination::AsFitted && uses_relative_motion(model_);
+    return config.mode == ControlMode::LeaderFollower && asks_for_relative_motion(config);
+  }
+
+  // Whether `config` asks for the model's relative-motion cost (as fitted, and it has one).
+  [[nodiscard]] bool asks_for_relative_motion(const Config& config) const {
+    return config.coordination == OnlineCoordination::AsFitted && uses_relative_motion(model_);
   }
 
   // Why `config` cannot run the model's coordination (nullptr: it can): a synergistic pair with
@@ -177,8 +181,7 @@ class Controller {
   [[nodiscard]] const char* coordination_refusal(const Config& config) const {
     if (config.coordination == OnlineCoordination::Independent) return nullptr;
     if (couples(config)) return nullptr;
-    if (config.mode == ControlMode::Synergistic &&
-        config.coordination == OnlineCoordination::AsFitted && uses_relative_motion(model_)) {
+    if (config.mode == ControlMode::Synergistic && asks_for_relative_motion(config)) {
       return "coordination: the model's relative-motion cost (fitted with ctrl or all) runs "
              "online in leader-follower mode only, not between two commanded arms; coordination "
              "relative-frames leaves it out, independent runs the arms alone";

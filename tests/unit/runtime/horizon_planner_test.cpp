@@ -61,7 +61,7 @@ struct PlannerSetup {
                           arm);
   }
 
-  // A frame's precision and mean at time t through a reference bound like the planner's.
+  // The arm's own reference (precision and mean at any phase), bound like the planner's.
   [[nodiscard]] PhaseReference<double, 3, 8, 4> reference(Arm arm) const {
     std::array<TaskFrame<double, 3>, 4> frames{};
     const auto& phase_model = model->of(arm);
