@@ -13,6 +13,7 @@ add_library(birp_offline STATIC
   src/fit_settings.cpp
   src/fitted_model.cpp
   src/frame_layout.cpp
+  src/meeting_grid.cpp
   src/model_figures.cpp
   src/model_file.cpp
   src/model_summary.cpp
@@ -51,6 +52,7 @@ add_executable(birp_cli
   cli/ik_command.cpp
   cli/import_command.cpp
   cli/inspect_command.cpp
+  cli/meeting_grid_command.cpp
   cli/paper_command.cpp
   cli/paper_settings.cpp
   cli/plot_command.cpp

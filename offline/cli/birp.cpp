@@ -29,6 +29,7 @@ constexpr Command kCommands[] = {
     {"plot", birp::cli::plot_command, "draw demonstrations, models and motions as SVG"},
     {"paper", birp::cli::paper_command, "reproduce the paper's synthetic experiments"},
     {"sweep", birp::cli::sweep_command, "sweep sigma_repr and sigma_ctrl on those experiments"},
+    {"meet", birp::cli::meet_command, "those experiments on held-out meeting points and starts"},
     {"fk", birp::cli::fk_command, "where an arm's tool is for given joint angles"},
     {"ik", birp::cli::ik_command, "joint angles that put an arm's tool at a pose"},
     {"review", birp::cli::review_command, "a robot run's log against the offline motion it ran"},

@@ -15,6 +15,7 @@ int generate_command(std::span<char* const> arguments);
 int plot_command(std::span<char* const> arguments);
 int paper_command(std::span<char* const> arguments);
 int sweep_command(std::span<char* const> arguments);
+int meet_command(std::span<char* const> arguments);
 int fk_command(std::span<char* const> arguments);
 int ik_command(std::span<char* const> arguments);
 int review_command(std::span<char* const> arguments);

@@ -14,10 +14,6 @@ bool is_leader_follower(const std::string& experiment) {
   return experiment.rfind("leader_follower", 0) == 0;
 }
 
-int dimension_of(const std::string& experiment) {
-  return experiment[experiment.size() - 2] - '0';  // "...2d" or "...3d"
-}
-
 Eigen::VectorXd meeting_point(int dimension) {
   Eigen::VectorXd meet(dimension);
   if (dimension == 2) {
@@ -49,6 +45,9 @@ Status run(const PaperSettings& settings, const std::string& experiment, Coordin
   Task task = mean_task(demos, layout.objects);
   const Eigen::VectorXd meet = settings.meet.size() == D ? settings.meet : meeting_point(D);
   task.end = {meet, meet};
+  for (std::size_t a = 0; a < 2; ++a) {
+    if (settings.start_shift[a].size() == D) task.start[a] += settings.start_shift[a];
+  }
   GenerationOptions generation = settings.generation;
   generation.leader = Arm::Left;
   generation.mode = leader_follower ? GenerationMode::LeaderFollower : default_mode(model);
@@ -78,6 +77,10 @@ Status run(const PaperSettings& settings, const std::string& experiment, Coordin
 
 }  // namespace
 
+int experiment_dimension(const std::string& experiment) {
+  return experiment[experiment.size() - 2] - '0';  // "...2d" or "...3d"
+}
+
 PaperSettings default_paper_settings() {
   PaperSettings s;
   s.fit.samples = kBezierSamples;
@@ -93,8 +96,9 @@ std::vector<Coordination> paper_methods(const std::string& experiment) {
 Status run_experiment(const PaperSettings& settings, const std::string& experiment,
                       Coordination method, ExperimentResult& result,
                       ExperimentArtifacts* artifacts) {
-  return dimension_of(experiment) == 2 ? run<2>(settings, experiment, method, result, artifacts)
-                                       : run<3>(settings, experiment, method, result, artifacts);
+  return experiment_dimension(experiment) == 2
+             ? run<2>(settings, experiment, method, result, artifacts)
+             : run<3>(settings, experiment, method, result, artifacts);
 }
 
 Status run_paper_experiments(const PaperSettings& settings,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <offline/figure.hpp>
@@ -21,6 +22,8 @@ struct PaperSettings {
   double sigma_repr = kDefaultSigmaRepr;
   GenerationOptions generation;  // tolerance and iteration cap; the mode follows the method
   Eigen::VectorXd meet;          // the new meeting point; empty: the paper's, (5, 5) or (5, 8, 5)
+  std::array<Eigen::VectorXd, 2> start_shift;  // per arm, added to the demonstrations' mean
+                                               // start; empty: no shift
 };
 
 // The defaults of `birp fit` on the Bezier curves' own grid (T = 50).
@@ -38,6 +41,8 @@ struct ExperimentResult {
 
 inline const std::vector<std::string> kPaperExperiments{"bezier2d", "bezier3d",
                                                         "leader_follower_2d", "leader_follower_3d"};
+// 2 or 3, from the experiment's name.
+[[nodiscard]] int experiment_dimension(const std::string& experiment);
 // The methods each experiment is run with.
 [[nodiscard]] std::vector<Coordination> paper_methods(const std::string& experiment);
 

@@ -49,7 +49,7 @@ std::size_t lines(const std::string& text) {
 TEST(Cli, EveryCommandHasHelp) {
   const TempDir dir;
   for (const std::string command : {"import", "synth", "fit", "inspect", "generate", "plot",
-                                    "paper", "sweep", "fk", "ik", "review"}) {
+                                    "paper", "sweep", "meet", "fk", "ik", "review"}) {
     const CliRun r = birp(dir, command + " --help");
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("usage: birp " + command), std::string::npos) << command;
@@ -439,6 +439,21 @@ TEST(Cli, PaperWritesTheTableJsonFiguresAndModels) {
         << figure;
   EXPECT_TRUE(std::filesystem::exists(dir / "results" / "models" / "bezier3d_all.birp"));
   EXPECT_EQ(birp(dir, "inspect results/models/bezier3d_all.birp").status, 0);
+}
+
+TEST(Cli, MeetWritesTheHeldOutTableAndJson) {
+  const TempDir dir;
+  const CliRun r = birp(dir, "meet --out results --components 4");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.out), 13U);  // header + 12 rows
+  EXPECT_NE(r.out.find("further than none"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(read(dir / "results" / "meet.json"));
+  ASSERT_EQ(j.at("grid").size(), 12U);
+  EXPECT_EQ(j.at("grid")[0].at("situations"), 27);
+  for (const char* figure : {"bezier2d", "bezier3d", "leader_follower_2d", "leader_follower_3d"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "results" / (std::string(figure) + "_meet.svg")))
+        << figure;
+  EXPECT_EQ(birp(dir, "meet --components 0").status, 2);
 }
 
 }  // namespace

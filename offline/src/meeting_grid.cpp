@@ -1,0 +1,193 @@
+#include <algorithm>
+#include <cstdio>
+#include <offline/meeting_grid.hpp>
+#include <offline/synthetic_demonstrations.hpp>
+#include <offline/task.hpp>
+
+#include <nlohmann/json.hpp>
+
+namespace birp::offline {
+
+namespace {
+
+std::vector<Eigen::VectorXd> meeting_offsets(int dimension) {
+  std::vector<Eigen::VectorXd> out{Eigen::VectorXd::Zero(dimension)};
+  for (int axis = 0; axis < dimension; ++axis) {
+    for (const double sign : {-1.0, 1.0}) {
+      Eigen::VectorXd o = Eigen::VectorXd::Zero(dimension);
+      o[axis] = sign;
+      out.push_back(o);
+    }
+  }
+  if (dimension == 2) {
+    for (const double x : {-1.0, 1.0}) {
+      for (const double y : {-1.0, 1.0})
+        out.push_back(Eigen::Vector2d(x, y));
+    }
+  }
+  return out;
+}
+
+struct Accumulator {
+  GridSummary summary;
+  void add(const ExperimentResult& r, const ExperimentArtifacts& artifacts) {
+    GridSummary& s = summary;
+    s.runs.push_back(r);
+    s.hand_ends.push_back(
+        {artifacts.positions[0].rightCols(1), artifacts.positions[1].rightCols(1)});
+    ++s.situations;
+    s.mean.final_gap += r.metrics.final_gap;
+    s.mean.meet_error_left += r.metrics.meet_error_left;
+    s.mean.meet_error_right += r.metrics.meet_error_right;
+    s.mean.relative_rms += r.metrics.relative_rms;
+    s.worst_gap = std::max(s.worst_gap, r.metrics.final_gap);
+    s.worst_meet_error =
+        std::max({s.worst_meet_error, r.metrics.meet_error_left, r.metrics.meet_error_right});
+    if (!r.converged) ++s.unconverged;
+  }
+  GridSummary finish(const std::vector<ExperimentResult>& none) {
+    const auto n = static_cast<double>(summary.situations);
+    summary.mean.final_gap /= n;
+    summary.mean.meet_error_left /= n;
+    summary.mean.meet_error_right /= n;
+    summary.mean.relative_rms /= n;
+    for (std::size_t i = 0; i < summary.runs.size(); ++i) {
+      // Half a thousandth of the paper's units: two runs of one motion are not "further".
+      constexpr double kTie = 5e-4;
+      const MotionMetrics& m = summary.runs[i].metrics;
+      if (m.meet_error_left > none[i].metrics.meet_error_left + kTie ||
+          m.meet_error_right > none[i].metrics.meet_error_right + kTie) {
+        ++summary.further_than_none;
+      }
+    }
+    return summary;
+  }
+};
+
+}  // namespace
+
+std::vector<Situation> held_out_situations(int dimension) {
+  const Task mean = mean_task(bezier_demonstrations(dimension), {});
+  const Eigen::VectorXd met = (mean.end[0] + mean.end[1]) / 2.0;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(dimension);
+  const Eigen::VectorXd half = Eigen::VectorXd::Constant(dimension, 0.5);
+  std::vector<Situation> out;
+  for (const Eigen::VectorXd& offset : meeting_offsets(dimension)) {
+    for (const std::array<Eigen::VectorXd, 2>& shift :
+         {std::array{zero, zero}, std::array{Eigen::VectorXd(half), zero},
+          std::array{zero, Eigen::VectorXd(-half)}}) {
+      out.push_back({met + offset, shift});
+    }
+  }
+  return out;
+}
+
+Status run_meeting_grid(const PaperSettings& base,
+                        const std::function<void(const GridSummary&)>& progress,
+                        std::vector<GridSummary>& out) {
+  out.clear();
+  for (const std::string& experiment : kPaperExperiments) {
+    const std::vector<Situation> situations = held_out_situations(experiment_dimension(experiment));
+    std::vector<ExperimentResult> none;
+    for (const Coordination method : paper_methods(experiment)) {
+      Accumulator acc;
+      acc.summary.experiment = experiment;
+      acc.summary.method = method;
+      for (const Situation& situation : situations) {
+        PaperSettings settings = base;
+        settings.meet = situation.meet;
+        settings.start_shift = situation.start_shift;
+        ExperimentResult r;
+        ExperimentArtifacts artifacts;
+        if (const Status s = run_experiment(settings, experiment, method, r, &artifacts);
+            !is_ok(s)) {
+          return s;
+        }
+        acc.add(r, artifacts);
+      }
+      if (method == Coordination::None) none = acc.summary.runs;
+      out.push_back(acc.finish(none));
+      if (progress) progress(out.back());
+    }
+  }
+  return Status::Ok;
+}
+
+Figure meeting_grid_figure(const std::vector<GridSummary>& rows, const std::string& experiment) {
+  Figure figure;
+  figure.title = experiment +
+                 " on the held-out situations: each meeting point (black) and where each hand "
+                 "ended";
+  figure.legend = {{"left", kLeftColor, 1.0}, {"right", kRightColor, 1.0}};
+  for (const GridSummary& row : rows) {
+    if (row.experiment != experiment) continue;
+    FigurePanel panel;
+    panel.title = to_string(row.method);
+    for (std::size_t i = 0; i < row.runs.size(); ++i) {
+      const Eigen::VectorXd meet = Eigen::Map<const Eigen::VectorXd>(
+          row.runs[i].meet.data(), static_cast<Eigen::Index>(row.runs[i].meet.size()));
+      panel.markers.push_back({meet, "#000000", ""});
+      for (std::size_t hand = 0; hand < 2; ++hand) {
+        Eigen::MatrixXd line(meet.size(), 2);
+        line << meet, row.hand_ends[i][hand];
+        panel.curves.push_back({line, hand == 0 ? kLeftColor : kRightColor, 1.0, 0.8, false});
+      }
+    }
+    figure.panels.push_back(std::move(panel));
+  }
+  figure.columns = static_cast<int>(figure.panels.size());
+  return figure;
+}
+
+std::string meeting_grid_table(const std::vector<GridSummary>& rows) {
+  std::string out =
+      "experiment           method  situations  gap mean  gap max  meet_err_l  meet_err_r  "
+      "meet_err max  relative_rms  further than none\n";
+  for (const GridSummary& r : rows) {
+    std::array<char, 200> line{};
+    std::snprintf(line.data(), line.size(),
+                  "%-20s %-6s %10d %9.3f %8.3f %11.3f %11.3f %13.3f %13.3f %18d%s\n",
+                  r.experiment.c_str(), to_string(r.method), r.situations, r.mean.final_gap,
+                  r.worst_gap, r.mean.meet_error_left, r.mean.meet_error_right, r.worst_meet_error,
+                  r.mean.relative_rms, r.further_than_none, r.unconverged > 0 ? " (cap)" : "");
+    out += line.data();
+  }
+  return out;
+}
+
+std::string meeting_grid_json(const std::vector<GridSummary>& rows) {
+  nlohmann::json out = nlohmann::json::array();
+  const std::vector<Situation> situations[] = {held_out_situations(2), held_out_situations(3)};
+  for (const GridSummary& r : rows) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.runs.size(); ++i) {
+      const Situation& s = situations[experiment_dimension(r.experiment) - 2][i];
+      const MotionMetrics& m = r.runs[i].metrics;
+      const auto list = [](const Eigen::VectorXd& v) {
+        return std::vector<double>(v.data(), v.data() + v.size());
+      };
+      runs.push_back({{"meet", list(s.meet)},
+                      {"start_shift", {list(s.start_shift[0]), list(s.start_shift[1])}},
+                      {"final_gap", m.final_gap},
+                      {"meet_error_left", m.meet_error_left},
+                      {"meet_error_right", m.meet_error_right},
+                      {"relative_rms", m.relative_rms},
+                      {"iterations", r.runs[i].iterations}});
+    }
+    out.push_back({{"name", r.experiment},
+                   {"method", to_string(r.method)},
+                   {"situations", r.situations},
+                   {"mean_final_gap", r.mean.final_gap},
+                   {"worst_final_gap", r.worst_gap},
+                   {"mean_meet_error_left", r.mean.meet_error_left},
+                   {"mean_meet_error_right", r.mean.meet_error_right},
+                   {"worst_meet_error", r.worst_meet_error},
+                   {"mean_relative_rms", r.mean.relative_rms},
+                   {"further_than_none", r.further_than_none},
+                   {"unconverged", r.unconverged},
+                   {"runs", runs}});
+  }
+  return nlohmann::json{{"grid", out}}.dump(1) + "\n";
+}
+
+}  // namespace birp::offline
