@@ -51,9 +51,14 @@ std::vector<OptionSpec> arm_selection_options() {
 }
 
 ArmSelection read_arm_selection(const Arguments& args) {
+  return read_arm_selection(
+      args, one_of<curi::Side>(args, "--arm",
+                               {{"left", curi::Side::Left}, {"right", curi::Side::Right}}));
+}
+
+ArmSelection read_arm_selection(const Arguments& args, curi::Side side) {
   ArmSelection arm;
-  arm.side =
-      one_of<curi::Side>(args, "--arm", {{"left", curi::Side::Left}, {"right", curi::Side::Right}});
+  arm.side = side;
   const auto mount = one_of<curi::ArmMount>(
       args, "--mount", {{"v2", curi::ArmMount::V2}, {"v1", curi::ArmMount::V1}});
   const auto tool = one_of<curi::Tool>(
@@ -64,8 +69,9 @@ ArmSelection read_arm_selection(const Arguments& args) {
   if (!is_ok(curi::make_arm_chain<double>(arm.side, torso, mount, tool, arm.chain))) {
     throw std::logic_error("CURI's arm description does not build a chain");
   }
-  arm.description = args.value("--arm") + " arm, mount " + args.value("--mount") + ", torso " +
-                    args.value("--torso") + " rad, tool " + args.value("--tool");
+  arm.description = std::string(side == curi::Side::Left ? "left" : "right") + " arm, mount " +
+                    args.value("--mount") + ", torso " + args.value("--torso") + " rad, tool " +
+                    args.value("--tool");
   return arm;
 }
 

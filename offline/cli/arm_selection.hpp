@@ -27,6 +27,8 @@ struct ArmSelection {
 // The selection the options ask for; UsageError naming the option when they are not valid
 // (a torso angle outside its joint's range names that joint).
 [[nodiscard]] ArmSelection read_arm_selection(const Arguments& args);
+// The same for `side`, whatever --arm says (for a command that works on both arms).
+[[nodiscard]] ArmSelection read_arm_selection(const Arguments& args, curi::Side side);
 
 // "ready" (the arm's ready posture) or seven angles in rad, each within its joint's limits.
 [[nodiscard]] JointAngles read_joint_angles(const Arguments& args, const std::string& option,

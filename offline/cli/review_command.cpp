@@ -1,5 +1,6 @@
-// birp review: what a robot run did against the offline motion it executed (the follower's tool
-// from the drives' measured joints, the motion at the controller's phase), in numbers and an SVG.
+// birp review: what a robot run did against the offline motion it executed (each commanded arm's
+// tool from the drives' measured joints, the motion at the controller's phase), in numbers and an
+// SVG.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -24,11 +25,14 @@ double rms(const Eigen::VectorXd& v) {
   return std::sqrt(v.squaredNorm() / static_cast<double>(v.size()));
 }
 
-void print_review(const offline::RunReview& r, const ArmSelection& arm, const std::string& log) {
+std::vector<double> list(const Eigen::VectorXd& v) {
+  return {v.begin(), v.end()};
+}
+
+void print_review(const offline::RunReview& r, const std::string& hand) {
   const Eigen::Index n = r.distance.size();
-  std::printf("%s: %zu cycles logged, %td commanded; the follower is the %s\n", log.c_str(),
-              r.logged_cycles, static_cast<std::ptrdiff_t>(n), arm.description.c_str());
-  std::printf("  time s   phase   to the plan, mm   to the controller's reference, mm\n");
+  std::printf("%s\n  time s   phase   to the plan, mm   to the controller's reference, mm\n",
+              hand.c_str());
   constexpr int kRows = 10;
   for (int k = 0; k <= kRows; ++k) {
     const Eigen::Index i = (n - 1) * k / kRows;
@@ -46,26 +50,51 @@ void print_review(const offline::RunReview& r, const ArmSelection& arm, const st
               1000.0 * r.tracking_error[n - 1]);
 }
 
+nlohmann::json review_json(const offline::RunReview& r) {
+  return {{"time_s", list(r.time)},
+          {"phase", list(r.phase)},
+          {"distance_m", list(r.distance)},
+          {"tracking_error_m", list(r.tracking_error)}};
+}
+
+void print_hands(const offline::HandsReview& hands) {
+  const Eigen::VectorXd size = hands.error.cwiseAbs();
+  std::printf(
+      "the hands' distance against the plan's: RMS %.1f mm, max %.1f mm; at the end %.1f mm "
+      "(%.1f mm apart, planned %.1f)\n",
+      1000.0 * rms(hands.error), 1000.0 * size.maxCoeff(), 1000.0 * hands.error.tail(1)[0],
+      1000.0 * hands.executed.tail(1)[0], 1000.0 * hands.planned.tail(1)[0]);
+}
+
 }  // namespace
 
 int review_command(std::span<char* const> arguments) {
   std::vector<OptionSpec> options{
       {"--motion", "FILE", "the offline motion the run executed (birp generate's output)"},
-      {"--output", "OUT.svg", "draw the executed path against the planned one", "", "-o"}};
-  for (OptionSpec& o : arm_selection_options())
+      {"--output", "OUT.svg", "draw the executed paths against the planned ones", "", "-o"}};
+  for (OptionSpec& o : arm_selection_options()) {
+    if (o.name == "--arm") {
+      o = {"--arm", "left|right|both",
+           "the follower of a leader-follower run, or both arms of a "
+           "synergistic one"};
+    }
     options.push_back(std::move(o));
+  }
   Arguments args(
-      "birp review RUN.csv --motion MOTION.csv --arm left|right [options]",
+      "birp review RUN.csv --motion MOTION.csv --arm left|right|both [options]",
       "A robot run (birp-runtime --log RUN.csv) against the offline motion it executed:\n"
-      "the follower's tool by forward kinematics of the drives' measured joints, and\n"
-      "its distance to where the motion has it at the controller's phase, over the\n"
-      "run and at its end. --arm is the follower, with the runtime's robot description.",
+      "each commanded arm's tool by forward kinematics of the drives' measured joints, and\n"
+      "its distance to where the motion has it at the controller's phase, over the run and\n"
+      "at its end; with both arms (a synergistic run), also the distance between the hands\n"
+      "against the plan's. --arm names the arms, with the runtime's robot description.",
       std::move(options), 1, 1);
   if (!args.parse(arguments)) return 0;
   if (!args.given("--motion")) throw UsageError("--motion is required");
-  if (!args.given("--arm")) throw UsageError("--arm (the follower) is required");
-  const ArmSelection arm = read_arm_selection(args);
-  if (arm.in_link0) throw UsageError("--frame: the motion and the run are in CURI's base frame");
+  if (!args.given("--arm")) throw UsageError("--arm (the follower, or both) is required");
+  if (args.value("--frame") != "base") {
+    throw UsageError("--frame: the motion and the run are in CURI's base frame");
+  }
+  const bool both = args.value("--arm") == "both";
   const std::string log = args.positionals().front();
   if (args.given("--output")) {
     require_distinct_outputs({{"RUN.csv", log}, {"--motion", args.value("--motion")}},
@@ -73,26 +102,54 @@ int review_command(std::span<char* const> arguments) {
   }
   const offline::DemonstrationSet motion = offline::read_demonstrations(args.value("--motion"));
   if (motion.dimension != 3) throw std::invalid_argument(args.value("--motion") + ": not 3-D");
-  const Arm follower = arm.side == curi::Side::Left ? Arm::Left : Arm::Right;
-  const Arm leader = other(follower);
   const auto& planned = motion.demos.front().arm;
-  const offline::RunReview review =
-      offline::review_run(log, planned[index(follower)].position, arm.chain);
-  if (args.given("--json")) {
-    nlohmann::json j;
-    j["logged_cycles"] = review.logged_cycles;
-    j["time_s"] = std::vector<double>(review.time.begin(), review.time.end());
-    j["phase"] = std::vector<double>(review.phase.begin(), review.phase.end());
-    j["distance_m"] = std::vector<double>(review.distance.begin(), review.distance.end());
-    j["tracking_error_m"] =
-        std::vector<double>(review.tracking_error.begin(), review.tracking_error.end());
-    std::printf("%s\n", j.dump().c_str());
+  std::string svg;
+  if (both) {
+    const ArmSelection left = read_arm_selection(args, curi::Side::Left);
+    const ArmSelection right = read_arm_selection(args, curi::Side::Right);
+    const offline::RunReview l =
+        offline::review_run(log, planned[0].position, left.chain, offline::LoggedArm::LeftOfTwo);
+    const offline::RunReview r =
+        offline::review_run(log, planned[1].position, right.chain, offline::LoggedArm::RightOfTwo);
+    const offline::HandsReview hands = offline::review_hands(l, r);
+    if (args.given("--json")) {
+      const nlohmann::json j{{"logged_cycles", l.logged_cycles},
+                             {"left", review_json(l)},
+                             {"right", review_json(r)},
+                             {"hand_distance_error_m", list(hands.error)}};
+      std::printf("%s\n", j.dump().c_str());
+    } else {
+      std::printf("%s: %zu cycles logged, %td commanded; both arms\n", log.c_str(), l.logged_cycles,
+                  l.distance.size());
+      print_review(l, left.description);
+      print_review(r, right.description);
+      print_hands(hands);
+    }
+    if (args.given("--output")) {
+      svg = offline::render_svg(
+          offline::review_figure(l, r, hands, "a synergistic robot run against its motion"));
+    }
   } else {
-    print_review(review, arm, log);
+    const ArmSelection arm = read_arm_selection(args);
+    const Arm follower = arm.side == curi::Side::Left ? Arm::Left : Arm::Right;
+    const offline::RunReview review =
+        offline::review_run(log, planned[index(follower)].position, arm.chain);
+    if (args.given("--json")) {
+      nlohmann::json j = review_json(review);
+      j["logged_cycles"] = review.logged_cycles;
+      std::printf("%s\n", j.dump().c_str());
+    } else {
+      std::printf("%s: %zu cycles logged, %td commanded; the follower is the %s\n", log.c_str(),
+                  review.logged_cycles, review.distance.size(), arm.description.c_str());
+      print_review(review, "the follower");
+    }
+    if (args.given("--output")) {
+      svg = offline::render_svg(offline::review_figure(review,
+                                                       planned[index(other(follower))].position,
+                                                       "a robot run against its offline motion"));
+    }
   }
   if (args.given("--output")) {
-    const std::string svg = offline::render_svg(offline::review_figure(
-        review, planned[index(leader)].position, "a robot run against its offline motion"));
     offline::write_file_atomically(args.value("--output"), [&](std::ostream& o) { o << svg; });
     std::cerr << "wrote " << args.value("--output") << "\n";
   }

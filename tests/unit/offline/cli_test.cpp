@@ -192,7 +192,7 @@ TEST(Cli, ReviewMeasuresARunAgainstItsMotion) {
   EXPECT_NE(read(dir / "run.svg").find("<svg"), std::string::npos);
   const std::vector<std::pair<std::string, std::string>> bad{
       {"review run.csv --arm right", "--motion is required"},
-      {"review run.csv --motion motion.csv", "--arm (the follower) is required"},
+      {"review run.csv --motion motion.csv", "--arm (the follower, or both) is required"},
       {"review run.csv --motion motion.csv --arm right --frame link0", "--frame: the motion"},
       {"review run.csv --motion motion.csv --arm right -o run.csv", "run.csv"}};
   for (const auto& [args, message] : bad) {
@@ -203,6 +203,53 @@ TEST(Cli, ReviewMeasuresARunAgainstItsMotion) {
   r = birp(dir, "review motion.csv --motion motion.csv --arm right");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("motion.csv: no column 'status'"), std::string::npos) << r.err;
+  r = birp(dir, "review run.csv --motion motion.csv --arm both");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("run.csv: no column 'left_arm_phase'"), std::string::npos) << r.err;
+}
+
+// A synergistic run's log has both arms' columns, prefixed: each hand against its plan, and the
+// distance between the hands against the plan's.
+TEST(Cli, ReviewMeasuresBothArmsOfASynergisticRun) {
+  const TempDir dir;
+  std::string header = "time_s,phase,status";
+  std::string joints;
+  for (const auto& [arm, pose] : {std::pair{"left", "0.6,0.2,1.0"}, {"right", "0.65,-0.25,1.0"}}) {
+    const CliRun ik = birp(dir, std::string("ik --json --arm ") + arm + " --pose " + pose);
+    ASSERT_EQ(ik.status, 0) << ik.err;
+    header +=
+        std::string(",") + arm + "_arm_phase," + arm + "_ref_x," + arm + "_ref_y," + arm + "_ref_z";
+    joints += std::string(",operation enabled,") + pose;
+    for (int j = 1; j <= 7; ++j)
+      header += std::string(",") + arm + "_measured_q" + std::to_string(j);
+    for (const double q : nlohmann::json::parse(ik.out).at("q").get<std::vector<double>>())
+      joints += "," + std::to_string(q);
+  }
+  std::string run = header + "\n";
+  for (const char* status : {"not started", "tracking", "finished"})
+    run += std::string("0.1,0.5,") + status + joints + "\n";
+  std::ofstream(dir / "run.csv") << run;
+  std::ofstream(dir / "motion.csv")
+      << "demo,time,left_x,left_y,left_z,right_x,right_y,right_z\n"
+         "0,0,0.6,0.2,1,0.65,-0.25,1.0\n0,1,0.6,0.2,1,0.65,-0.20,1.0\n";
+  CliRun r = birp(dir, "review run.csv --motion motion.csv --arm both -o run.svg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("3 cycles logged, 2 commanded; both arms"), std::string::npos) << r.out;
+  // The left hand is where its plan is; the right is half way from its plan's start to its end.
+  EXPECT_NE(r.out.find("to the plan: RMS 0.0 mm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("to the plan: RMS 25.0 mm"), std::string::npos) << r.out;
+  // |(0.05, 0.45)| - |(0.05, 0.425)|, the right hand 25 mm further from the left than planned.
+  EXPECT_NE(r.out.find("the hands' distance against the plan's: RMS 24.8 mm"), std::string::npos)
+      << r.out;
+  EXPECT_NE(read(dir / "run.svg").find("<svg"), std::string::npos);
+  r = birp(dir, "review run.csv --motion motion.csv --arm both --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("right").at("distance_m").size(), 2U);
+  EXPECT_NEAR(j.at("hand_distance_error_m")[0].get<double>(), 0.0248, 1e-4);
+  r = birp(dir, "review run.csv --motion motion.csv --arm right");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no column"), std::string::npos) << r.err;
 }
 
 // Box carrying, synergistic: synth, fit with every coordination, inspect, generate for a moved
