@@ -14,9 +14,9 @@ int meet_command(std::span<char* const> arguments) {
   Arguments args(
       "birp meet [--out DIR] [options]",
       "Runs the experiments of `birp paper` with each of their methods on new situations held\n"
-      "out from the paper's: meeting points one unit from the demonstrations' mean meeting\n"
-      "point (along each axis, and the diagonals in 2-D), each with the mean starts, the left\n"
-      "start moved by +0.5 and the right start moved by -0.5 on every axis. Prints one row\n"
+      "out from the paper's: the demonstrations' mean meeting point, and that point moved by\n"
+      "one unit along each axis (and by (+-1, +-1) in 2-D), each with the mean starts, the\n"
+      "left start moved by +0.5 and the right start moved by -0.5 on every axis. Prints one row\n"
       "per experiment and method: the final gap between the hands, each hand's distance from\n"
       "the meeting point, the relative-motion RMS, and in how many situations a hand ends\n"
       "further from the meeting point than with `none` (docs/method-notes.md, \"The meeting\n"

@@ -29,10 +29,11 @@ std::vector<double> list(const Eigen::VectorXd& v) {
   return {v.begin(), v.end()};
 }
 
+// `hand` heads the table when a run has two.
 void print_review(const offline::RunReview& r, const std::string& hand) {
   const Eigen::Index n = r.distance.size();
-  std::printf("%s\n  time s   phase   to the plan, mm   to the controller's reference, mm\n",
-              hand.c_str());
+  if (!hand.empty()) std::printf("%s\n", hand.c_str());
+  std::printf("  time s   phase   to the plan, mm   to the controller's reference, mm\n");
   constexpr int kRows = 10;
   for (int k = 0; k <= kRows; ++k) {
     const Eigen::Index i = (n - 1) * k / kRows;
@@ -91,10 +92,19 @@ int review_command(std::span<char* const> arguments) {
   if (!args.parse(arguments)) return 0;
   if (!args.given("--motion")) throw UsageError("--motion is required");
   if (!args.given("--arm")) throw UsageError("--arm (the follower, or both) is required");
-  if (args.value("--frame") != "base") {
+  const std::string side = args.value("--arm");
+  if (side != "left" && side != "right" && side != "both") {
+    throw UsageError("--arm: '" + side + "' is not one of left, right, both");
+  }
+  const bool both = side == "both";
+  // The command line is checked whole before any file is read.
+  const std::vector<ArmSelection> arms =
+      both ? std::vector{read_arm_selection(args, curi::Side::Left),
+                         read_arm_selection(args, curi::Side::Right)}
+           : std::vector{read_arm_selection(args)};
+  if (arms.front().in_link0) {
     throw UsageError("--frame: the motion and the run are in CURI's base frame");
   }
-  const bool both = args.value("--arm") == "both";
   const std::string log = args.positionals().front();
   if (args.given("--output")) {
     require_distinct_outputs({{"RUN.csv", log}, {"--motion", args.value("--motion")}},
@@ -105,8 +115,8 @@ int review_command(std::span<char* const> arguments) {
   const auto& planned = motion.demos.front().arm;
   std::string svg;
   if (both) {
-    const ArmSelection left = read_arm_selection(args, curi::Side::Left);
-    const ArmSelection right = read_arm_selection(args, curi::Side::Right);
+    const ArmSelection& left = arms[0];
+    const ArmSelection& right = arms[1];
     const offline::RunReview l =
         offline::review_run(log, planned[0].position, left.chain, offline::LoggedArm::LeftOfTwo);
     const offline::RunReview r =
@@ -130,7 +140,7 @@ int review_command(std::span<char* const> arguments) {
           offline::review_figure(l, r, hands, "a synergistic robot run against its motion"));
     }
   } else {
-    const ArmSelection arm = read_arm_selection(args);
+    const ArmSelection& arm = arms.front();
     const Arm follower = arm.side == curi::Side::Left ? Arm::Left : Arm::Right;
     const offline::RunReview review =
         offline::review_run(log, planned[index(follower)].position, arm.chain);
@@ -141,7 +151,7 @@ int review_command(std::span<char* const> arguments) {
     } else {
       std::printf("%s: %zu cycles logged, %td commanded; the follower is the %s\n", log.c_str(),
                   review.logged_cycles, review.distance.size(), arm.description.c_str());
-      print_review(review, "the follower");
+      print_review(review, "");
     }
     if (args.given("--output")) {
       svg = offline::render_svg(offline::review_figure(review,

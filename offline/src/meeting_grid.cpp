@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cassert>
 #include <cstdio>
 #include <offline/meeting_grid.hpp>
 #include <offline/synthetic_demonstrations.hpp>
@@ -28,13 +29,17 @@ std::vector<Eigen::VectorXd> meeting_offsets(int dimension) {
   return out;
 }
 
+std::vector<double> list(const Eigen::VectorXd& v) {
+  return {v.data(), v.data() + v.size()};
+}
+
 struct Accumulator {
   GridSummary summary;
-  void add(const ExperimentResult& r, const ExperimentArtifacts& artifacts) {
+  void add(const Situation& situation, const ExperimentResult& r,
+           const ExperimentArtifacts& artifacts) {
     GridSummary& s = summary;
-    s.runs.push_back(r);
-    s.hand_ends.push_back(
-        {artifacts.positions[0].rightCols(1), artifacts.positions[1].rightCols(1)});
+    s.runs.push_back(
+        {situation, r, {artifacts.positions[0].rightCols(1), artifacts.positions[1].rightCols(1)}});
     ++s.situations;
     s.mean.final_gap += r.metrics.final_gap;
     s.mean.meet_error_left += r.metrics.meet_error_left;
@@ -45,7 +50,9 @@ struct Accumulator {
         std::max({s.worst_meet_error, r.metrics.meet_error_left, r.metrics.meet_error_right});
     if (!r.converged) ++s.unconverged;
   }
-  GridSummary finish(const std::vector<ExperimentResult>& none) {
+  // `none`: the same situations' runs without coordination.
+  GridSummary finish(const std::vector<GridRun>& none) {
+    assert(none.size() == summary.runs.size());
     const auto n = static_cast<double>(summary.situations);
     summary.mean.final_gap /= n;
     summary.mean.meet_error_left /= n;
@@ -54,9 +61,10 @@ struct Accumulator {
     for (std::size_t i = 0; i < summary.runs.size(); ++i) {
       // Half a thousandth of the paper's units: two runs of one motion are not "further".
       constexpr double kTie = 5e-4;
-      const MotionMetrics& m = summary.runs[i].metrics;
-      if (m.meet_error_left > none[i].metrics.meet_error_left + kTie ||
-          m.meet_error_right > none[i].metrics.meet_error_right + kTie) {
+      const MotionMetrics& m = summary.runs[i].result.metrics;
+      const MotionMetrics& alone = none[i].result.metrics;
+      if (m.meet_error_left > alone.meet_error_left + kTie ||
+          m.meet_error_right > alone.meet_error_right + kTie) {
         ++summary.further_than_none;
       }
     }
@@ -74,8 +82,7 @@ std::vector<Situation> held_out_situations(int dimension) {
   std::vector<Situation> out;
   for (const Eigen::VectorXd& offset : meeting_offsets(dimension)) {
     for (const std::array<Eigen::VectorXd, 2>& shift :
-         {std::array{zero, zero}, std::array{Eigen::VectorXd(half), zero},
-          std::array{zero, Eigen::VectorXd(-half)}}) {
+         {std::array{zero, zero}, std::array{half, zero}, std::array{zero, (-half).eval()}}) {
       out.push_back({met + offset, shift});
     }
   }
@@ -88,7 +95,8 @@ Status run_meeting_grid(const PaperSettings& base,
   out.clear();
   for (const std::string& experiment : kPaperExperiments) {
     const std::vector<Situation> situations = held_out_situations(experiment_dimension(experiment));
-    std::vector<ExperimentResult> none;
+    std::vector<GridRun> none;
+    // paper_methods lists None first: the others are counted against it.
     for (const Coordination method : paper_methods(experiment)) {
       Accumulator acc;
       acc.summary.experiment = experiment;
@@ -103,7 +111,7 @@ Status run_meeting_grid(const PaperSettings& base,
             !is_ok(s)) {
           return s;
         }
-        acc.add(r, artifacts);
+        acc.add(situation, r, artifacts);
       }
       if (method == Coordination::None) none = acc.summary.runs;
       out.push_back(acc.finish(none));
@@ -123,13 +131,12 @@ Figure meeting_grid_figure(const std::vector<GridSummary>& rows, const std::stri
     if (row.experiment != experiment) continue;
     FigurePanel panel;
     panel.title = to_string(row.method);
-    for (std::size_t i = 0; i < row.runs.size(); ++i) {
-      const Eigen::VectorXd meet = Eigen::Map<const Eigen::VectorXd>(
-          row.runs[i].meet.data(), static_cast<Eigen::Index>(row.runs[i].meet.size()));
+    for (const GridRun& run : row.runs) {
+      const Eigen::VectorXd& meet = run.situation.meet;
       panel.markers.push_back({meet, "#000000", ""});
       for (std::size_t hand = 0; hand < 2; ++hand) {
         Eigen::MatrixXd line(meet.size(), 2);
-        line << meet, row.hand_ends[i][hand];
+        line << meet, run.hand_end[hand];
         panel.curves.push_back({line, hand == 0 ? kLeftColor : kRightColor, 1.0, 0.8, false});
       }
     }
@@ -157,22 +164,18 @@ std::string meeting_grid_table(const std::vector<GridSummary>& rows) {
 
 std::string meeting_grid_json(const std::vector<GridSummary>& rows) {
   nlohmann::json out = nlohmann::json::array();
-  const std::vector<Situation> situations[] = {held_out_situations(2), held_out_situations(3)};
   for (const GridSummary& r : rows) {
     nlohmann::json runs = nlohmann::json::array();
-    for (std::size_t i = 0; i < r.runs.size(); ++i) {
-      const Situation& s = situations[experiment_dimension(r.experiment) - 2][i];
-      const MotionMetrics& m = r.runs[i].metrics;
-      const auto list = [](const Eigen::VectorXd& v) {
-        return std::vector<double>(v.data(), v.data() + v.size());
-      };
+    for (const GridRun& run : r.runs) {
+      const Situation& s = run.situation;
+      const MotionMetrics& m = run.result.metrics;
       runs.push_back({{"meet", list(s.meet)},
                       {"start_shift", {list(s.start_shift[0]), list(s.start_shift[1])}},
                       {"final_gap", m.final_gap},
                       {"meet_error_left", m.meet_error_left},
                       {"meet_error_right", m.meet_error_right},
                       {"relative_rms", m.relative_rms},
-                      {"iterations", r.runs[i].iterations}});
+                      {"iterations", run.result.iterations}});
     }
     out.push_back({{"name", r.experiment},
                    {"method", to_string(r.method)},

@@ -82,6 +82,7 @@ RunReview review_run(const std::filesystem::path& log, const Eigen::MatrixXd& pl
 }
 
 HandsReview review_hands(const RunReview& left, const RunReview& right) {
+  // Two reviews of one log always agree here; this guards against pairing two runs.
   if (left.executed.cols() != right.executed.cols() || left.time != right.time) {
     throw std::invalid_argument("the two reviews are not of the same run");
   }

@@ -10,14 +10,21 @@
 namespace birp::offline {
 
 // New situations for the paper's experiments, held out from the paper's own (5, 5) and
-// (5, 8, 5): meeting points one unit from the demonstrations' mean meeting point along each axis
-// (and, in 2-D, the diagonals) and, for each, the mean starts, the left start moved by +0.5 and
-// the right start moved by -0.5 on every axis. docs/method-notes.md, "The meeting point".
+// (5, 8, 5): the demonstrations' mean meeting point itself, moved by one unit along each axis
+// and, in 2-D, by (+-1, +-1); for each, the mean starts, the left start moved by +0.5 and the
+// right start moved by -0.5 on every axis. docs/method-notes.md, "The meeting point".
 struct Situation {
   Eigen::VectorXd meet;
   std::array<Eigen::VectorXd, 2> start_shift;
 };
 [[nodiscard]] std::vector<Situation> held_out_situations(int dimension);
+
+// One experiment and method in one situation: what it measured and where each hand ended.
+struct GridRun {
+  Situation situation;
+  ExperimentResult result;
+  std::array<Eigen::VectorXd, 2> hand_end;
+};
 
 // One experiment and method over every situation.
 struct GridSummary {
@@ -29,9 +36,8 @@ struct GridSummary {
   double worst_meet_error = 0.0;  // the largest of either hand's, over the situations
   // Situations where a hand ends further from the meeting point than it does with `none`.
   int further_than_none = 0;
-  int unconverged = 0;                 // synergistic iterations stopped by the cap
-  std::vector<ExperimentResult> runs;  // one per situation, in held_out_situations' order
-  std::vector<std::array<Eigen::VectorXd, 2>> hand_ends;  // per run, where each hand ended
+  int unconverged = 0;        // synergistic iterations stopped by the cap
+  std::vector<GridRun> runs;  // one per situation, in held_out_situations' order
 };
 
 // Every experiment of `birp paper` with each of its methods on every situation; `progress`

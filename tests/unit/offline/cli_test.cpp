@@ -194,7 +194,11 @@ TEST(Cli, ReviewMeasuresARunAgainstItsMotion) {
       {"review run.csv --arm right", "--motion is required"},
       {"review run.csv --motion motion.csv", "--arm (the follower, or both) is required"},
       {"review run.csv --motion motion.csv --arm right --frame link0", "--frame: the motion"},
-      {"review run.csv --motion motion.csv --arm right -o run.csv", "run.csv"}};
+      {"review run.csv --motion motion.csv --arm right -o run.csv", "run.csv"},
+      // The command line is refused before any file is read.
+      {"review run.csv --motion nowhere.csv --arm lft",
+       "--arm: 'lft' is not one of left, right, both"},
+      {"review run.csv --motion nowhere.csv --arm both --tool paw", "--tool: 'paw' is not one of"}};
   for (const auto& [args, message] : bad) {
     r = birp(dir, args);
     EXPECT_EQ(r.status, 2) << args;

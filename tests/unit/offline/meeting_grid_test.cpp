@@ -40,6 +40,7 @@ TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
       return r.experiment == "bezier2d" && r.method == method;
     });
     ASSERT_NE(row, rows.end());
+    std::vector<Eigen::VectorXd> runs;
     double gap = 0.0;
     double worst = 0.0;
     int further = 0;
@@ -49,6 +50,7 @@ TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
       settings.start_shift = situation.start_shift;
       ExperimentResult r;
       ExperimentResult none;
+      runs.push_back(situation.meet);
       ASSERT_EQ(run_experiment(settings, "bezier2d", method, r), Status::Ok);
       ASSERT_EQ(run_experiment(settings, "bezier2d", Coordination::None, none), Status::Ok);
       gap += r.metrics.final_gap;
@@ -62,6 +64,12 @@ TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
     EXPECT_NEAR(row->mean.final_gap, gap / 27.0, 1e-12) << to_string(method);
     EXPECT_EQ(row->worst_meet_error, worst) << to_string(method);
     EXPECT_EQ(row->further_than_none, further) << to_string(method);
+    ASSERT_EQ(row->runs.size(), runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      EXPECT_EQ(row->runs[i].situation.meet, runs[i]) << i;
+      const std::vector<double>& measured = row->runs[i].result.meet;
+      EXPECT_EQ(Eigen::Map<const Eigen::VectorXd>(measured.data(), 2), runs[i]) << i;
+    }
   }
   const nlohmann::json j = nlohmann::json::parse(meeting_grid_json(rows));
   EXPECT_EQ(j.at("grid")[3].at("method"), "all");
@@ -70,7 +78,7 @@ TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
   EXPECT_EQ(last_run.at("meet"),
             nlohmann::json::array({situations[26].meet[0], situations[26].meet[1]}));
   EXPECT_EQ(last_run.at("start_shift")[1], nlohmann::json::array({-0.5, -0.5}));
-  EXPECT_EQ(last_run.at("meet_error_right"), rows[3].runs[26].metrics.meet_error_right);
+  EXPECT_EQ(last_run.at("meet_error_right"), rows[3].runs[26].result.metrics.meet_error_right);
   EXPECT_NE(meeting_grid_table(rows).find("bezier3d             ctrl"), std::string::npos);
   // The figure's lines end where the runs' hands did: at their measured distance from the point.
   const Figure figure = meeting_grid_figure(rows, "bezier2d");
@@ -79,7 +87,7 @@ TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
   ASSERT_EQ(all.curves.size(), 2U * 27U);
   const Eigen::MatrixXd& right_line = all.curves[2 * 26 + 1].points;
   EXPECT_NEAR((right_line.col(1) - right_line.col(0)).norm(),
-              rows[3].runs[26].metrics.meet_error_right, 1e-12);
+              rows[3].runs[26].result.metrics.meet_error_right, 1e-12);
 }
 
 }  // namespace
