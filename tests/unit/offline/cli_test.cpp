@@ -221,13 +221,14 @@ TEST(Cli, ReviewMeasuresBothArmsOfASynergisticRun) {
   for (const auto& [arm, pose] : {std::pair{"left", "0.6,0.2,1.0"}, {"right", "0.65,-0.25,1.0"}}) {
     const CliRun ik = birp(dir, std::string("ik --json --arm ") + arm + " --pose " + pose);
     ASSERT_EQ(ik.status, 0) << ik.err;
-    header +=
-        std::string(",") + arm + "_arm_phase," + arm + "_ref_x," + arm + "_ref_y," + arm + "_ref_z";
-    joints += std::string(",operation enabled,") + pose;
+    // append, not operator+ on temporaries: GCC 12's -Wrestrict misfires on those (aarch64 -O2).
+    for (const char* column : {"_arm_phase", "_ref_x", "_ref_y", "_ref_z"})
+      header.append(",").append(arm).append(column);
+    joints.append(",operation enabled,").append(pose);
     for (int j = 1; j <= 7; ++j)
-      header += std::string(",") + arm + "_measured_q" + std::to_string(j);
+      header.append(",").append(arm).append("_measured_q").append(std::to_string(j));
     for (const double q : nlohmann::json::parse(ik.out).at("q").get<std::vector<double>>())
-      joints += "," + std::to_string(q);
+      joints.append(",").append(std::to_string(q));
   }
   std::string run = header + "\n";
   for (const char* status : {"not started", "tracking", "finished"})
