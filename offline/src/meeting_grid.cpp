@@ -35,11 +35,11 @@ std::vector<double> list(const Eigen::VectorXd& v) {
 
 struct Accumulator {
   GridSummary summary;
-  void add(const Situation& situation, const ExperimentResult& r,
-           const ExperimentArtifacts& artifacts) {
+  void add(const Situation& situation, const SituationRun& run) {
     GridSummary& s = summary;
+    const ExperimentResult& r = run.result;
     s.runs.push_back(
-        {situation, r, {artifacts.positions[0].rightCols(1), artifacts.positions[1].rightCols(1)}});
+        {situation, r, {run.positions[0].rightCols(1), run.positions[1].rightCols(1)}});
     ++s.situations;
     s.mean.final_gap += r.metrics.final_gap;
     s.mean.meet_error_left += r.metrics.meet_error_left;
@@ -101,18 +101,13 @@ Status run_meeting_grid(const PaperSettings& base,
       Accumulator acc;
       acc.summary.experiment = experiment;
       acc.summary.method = method;
-      for (const Situation& situation : situations) {
-        PaperSettings settings = base;
-        settings.meet = situation.meet;
-        settings.start_shift = situation.start_shift;
-        ExperimentResult r;
-        ExperimentArtifacts artifacts;
-        if (const Status s = run_experiment(settings, experiment, method, r, &artifacts);
-            !is_ok(s)) {
-          return s;
-        }
-        acc.add(situation, r, artifacts);
+      std::vector<SituationRun> runs;
+      if (const Status s = run_experiment_in(base, experiment, method, situations, runs);
+          !is_ok(s)) {
+        return s;
       }
+      for (std::size_t i = 0; i < runs.size(); ++i)
+        acc.add(situations[i], runs[i]);
       if (method == Coordination::None) none = acc.summary.runs;
       out.push_back(acc.finish(none));
       if (progress) progress(out.back());

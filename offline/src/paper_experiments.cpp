@@ -26,7 +26,8 @@ Eigen::VectorXd meeting_point(int dimension) {
 
 template <int D>
 Status run(const PaperSettings& settings, const std::string& experiment, Coordination method,
-           ExperimentResult& result, ExperimentArtifacts* artifacts) {
+           std::span<const Situation> situations, std::vector<SituationRun>& runs,
+           ExperimentArtifacts* artifacts) {
   const DemonstrationSet demos = bezier_demonstrations(D);
   const bool leader_follower = is_leader_follower(experiment);
   // Leader-follower: the left arm leads with its start and end frames; the follower has no end
@@ -42,37 +43,49 @@ Status run(const PaperSettings& settings, const std::string& experiment, Coordin
   FittedModel<D> fitted;
   if (const Status s = fit_validated_model<D>(demos, layout, fit, fitted); !is_ok(s)) return s;
   const OfflineModel<D>& model = fitted.model;
-  Task task = mean_task(demos, layout.objects);
-  const Eigen::VectorXd meet = settings.meet.size() == D ? settings.meet : meeting_point(D);
-  task.end = {meet, meet};
-  for (std::size_t a = 0; a < 2; ++a) {
-    if (settings.start_shift[a].size() == D) task.start[a] += settings.start_shift[a];
-  }
   GenerationOptions generation = settings.generation;
   generation.leader = Arm::Left;
   generation.mode = leader_follower ? GenerationMode::LeaderFollower : default_mode(model);
-  GeneratedMotion<D> motion;
-  if (const Status s =
-          generate_motion<D>(model, to_task_parameters<D>(task), generation, {}, motion);
-      !is_ok(s)) {
-    return s;
+  runs.clear();
+  for (const Situation& situation : situations) {
+    Task task = mean_task(demos, layout.objects);
+    const Eigen::VectorXd meet = situation.meet.size() == D ? situation.meet : meeting_point(D);
+    task.end = {meet, meet};
+    for (std::size_t a = 0; a < 2; ++a) {
+      if (situation.start_shift[a].size() == D) task.start[a] += situation.start_shift[a];
+    }
+    GeneratedMotion<D> motion;
+    if (const Status s =
+            generate_motion<D>(model, to_task_parameters<D>(task), generation, {}, motion);
+        !is_ok(s)) {
+      return s;
+    }
+    SituationRun run{{}, {positions(motion, Arm::Left), positions(motion, Arm::Right)}};
+    ExperimentResult& result = run.result;
+    result.name = experiment;
+    result.meet.assign(meet.data(), meet.data() + meet.size());
+    result.method = method;
+    result.metrics = measure_against_demonstrations(run.positions, meet, demos);
+    result.iterations = motion.iterations;
+    result.residual = motion.residual;
+    result.converged = motion.converged;
+    runs.push_back(std::move(run));
   }
-  const std::array<Eigen::MatrixXd, 2> generated{positions(motion, Arm::Left),
-                                                 positions(motion, Arm::Right)};
-  result.name = experiment;
-  result.meet.assign(meet.data(), meet.data() + meet.size());
-  result.method = method;
-  result.metrics = measure_against_demonstrations(generated, meet, demos);
-  result.iterations = motion.iterations;
-  result.residual = motion.residual;
-  result.converged = motion.converged;
   if (artifacts != nullptr) {
     artifacts->blob = std::move(fitted.blob);
-    artifacts->positions = generated;
+    artifacts->positions = runs.front().positions;
     artifacts->frame_panels = frame_panels<D>(model, demos, layout.objects);
     artifacts->demonstrations = demos;
   }
   return Status::Ok;
+}
+
+Status run_dimension(const PaperSettings& settings, const std::string& experiment,
+                     Coordination method, std::span<const Situation> situations,
+                     std::vector<SituationRun>& runs, ExperimentArtifacts* artifacts) {
+  return experiment_dimension(experiment) == 2
+             ? run<2>(settings, experiment, method, situations, runs, artifacts)
+             : run<3>(settings, experiment, method, situations, runs, artifacts);
 }
 
 }  // namespace
@@ -96,9 +109,21 @@ std::vector<Coordination> paper_methods(const std::string& experiment) {
 Status run_experiment(const PaperSettings& settings, const std::string& experiment,
                       Coordination method, ExperimentResult& result,
                       ExperimentArtifacts* artifacts) {
-  return experiment_dimension(experiment) == 2
-             ? run<2>(settings, experiment, method, result, artifacts)
-             : run<3>(settings, experiment, method, result, artifacts);
+  std::vector<SituationRun> runs;
+  if (const Status s =
+          run_dimension(settings, experiment, method, {&settings.situation, 1}, runs, artifacts);
+      !is_ok(s)) {
+    return s;
+  }
+  result = std::move(runs.front().result);
+  return Status::Ok;
+}
+
+Status run_experiment_in(const PaperSettings& settings, const std::string& experiment,
+                         Coordination method, std::span<const Situation> situations,
+                         std::vector<SituationRun>& runs) {
+  if (situations.empty()) return Status::InvalidArgument;
+  return run_dimension(settings, experiment, method, situations, runs, nullptr);
 }
 
 Status run_paper_experiments(const PaperSettings& settings,

@@ -65,23 +65,24 @@ endforeach()
 # emulated Cortex-A53) with the cross-built programs and the VM's own can-utils. Labelled
 # vm-arm64, not vcan: the cross test presets leave out vcan, the tests of the host's architecture.
 if(CMAKE_CROSSCOMPILING AND BIRP_TARGET_PROCESSOR STREQUAL "aarch64")
-  foreach(shard 0 1)  # side by side, as on the host
-    add_test(NAME vm-arm64.runtime_shard${shard}
+  function(birp_vm_arm64_test name)
+    add_test(NAME vm-arm64.${name}
              COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 900 --share ${BIRP_VCAN_OUTPUT} --
-                     env GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${shard}
-                     $<TARGET_FILE:vcan_runtime_tests>
+                     ${ARGN}
              WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
-    set_tests_properties(vm-arm64.runtime_shard${shard} PROPERTIES LABELS vm-arm64 TIMEOUT 900)
+    set_tests_properties(vm-arm64.${name} PROPERTIES LABELS vm-arm64 TIMEOUT 900)
+  endfunction()
+  foreach(shard 0 1)  # side by side, as on the host
+    birp_vm_arm64_test(runtime_shard${shard} env GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=${shard}
+                       $<TARGET_FILE:vcan_runtime_tests>)
   endforeach()
   # Again with the programs of the arm64 packages (install.packages unpacks them): what a
   # controller gets from apt is what runs the loop. The two-arm box run is left to the build's
   # programs above (the same code; its minute in the emulated VM does not fit CI's budget twice).
-  add_test(NAME vm-arm64.runtime_from_package
-           COMMAND ${BIRP_VCAN_RUN} --arch arm64 --timeout 900 --share ${BIRP_VCAN_OUTPUT} --
-                   env BIRP_PROGRAMS_DIR=${PROJECT_BINARY_DIR}/tests/install/packages/root/usr/bin
-                   $<TARGET_FILE:vcan_runtime_tests> --gtest_filter=-*BothArms*
-           WORKING_DIRECTORY ${BIRP_VCAN_OUTPUT})
-  set_tests_properties(vm-arm64.runtime_from_package PROPERTIES LABELS vm-arm64 TIMEOUT 900
+  birp_vm_arm64_test(runtime_from_package
+                     env BIRP_PROGRAMS_DIR=${PROJECT_BINARY_DIR}/tests/install/packages/root/usr/bin
+                     $<TARGET_FILE:vcan_runtime_tests> --gtest_filter=-*BothArms*)
+  set_tests_properties(vm-arm64.runtime_from_package PROPERTIES
                        FIXTURES_REQUIRED birp_packages RUN_SERIAL ON)
 endif()
 birp_vcan_test(python_master /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_master.py

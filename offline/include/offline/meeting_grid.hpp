@@ -13,10 +13,6 @@ namespace birp::offline {
 // (5, 8, 5): the demonstrations' mean meeting point itself, moved by one unit along each axis
 // and, in 2-D, by (+-1, +-1); for each, the mean starts, the left start moved by +0.5 and the
 // right start moved by -0.5 on every axis. docs/method-notes.md, "The meeting point".
-struct Situation {
-  Eigen::VectorXd meet;
-  std::array<Eigen::VectorXd, 2> start_shift;
-};
 [[nodiscard]] std::vector<Situation> held_out_situations(int dimension);
 
 // One experiment and method in one situation: what it measured and where each hand ended.

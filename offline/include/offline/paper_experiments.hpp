@@ -8,6 +8,7 @@
 #include <offline/model_fitting.hpp>
 #include <offline/motion_generation.hpp>
 #include <offline/motion_metrics.hpp>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,13 +18,18 @@ namespace birp::offline {
 // The paper's synthetic experiments (method.md section 9, issue 3's `birp paper`): the Bezier
 // demonstrations in 2-D and 3-D, fitted with each coordination method, generated for a new
 // meeting point, and a leader-follower case whose follower has no end frame.
+// A new situation: where the arms are to meet, and how far each arm's start is moved from the
+// demonstrations' mean start.
+struct Situation {
+  Eigen::VectorXd meet;                        // empty: the paper's, (5, 5) or (5, 8, 5)
+  std::array<Eigen::VectorXd, 2> start_shift;  // per arm; empty: not moved
+};
+
 struct PaperSettings {
   FitOptions fit;  // EM, phase grid, tracking parameters (sigma_ctrl among them)
   double sigma_repr = kDefaultSigmaRepr;
   GenerationOptions generation;  // tolerance and iteration cap; the mode follows the method
-  Eigen::VectorXd meet;          // the new meeting point; empty: the paper's, (5, 5) or (5, 8, 5)
-  std::array<Eigen::VectorXd, 2> start_shift;  // per arm, added to the demonstrations' mean
-                                               // start; empty: no shift
+  Situation situation;           // the one run_experiment generates for
 };
 
 // The defaults of `birp fit` on the Bezier curves' own grid (T = 50).
@@ -58,6 +64,15 @@ struct ExperimentArtifacts {
 [[nodiscard]] Status run_experiment(const PaperSettings& settings, const std::string& experiment,
                                     Coordination method, ExperimentResult& result,
                                     ExperimentArtifacts* artifacts = nullptr);
+
+// The same model, fitted once, generated for each of `situations` (settings.situation unused).
+struct SituationRun {
+  ExperimentResult result;
+  std::array<Eigen::MatrixXd, 2> positions;  // D x T per arm
+};
+[[nodiscard]] Status run_experiment_in(const PaperSettings& settings, const std::string& experiment,
+                                       Coordination method, std::span<const Situation> situations,
+                                       std::vector<SituationRun>& runs);
 
 struct PaperOutput {
   std::vector<ExperimentResult> results;

@@ -28,8 +28,9 @@ TEST(MeetingGrid, SituationsAreHeldOutFromThePapersOwn) {
   }
 }
 
-// Each summary is the mean and worst of the runs `run_experiment` makes for its situations, and
-// counts a situation as further than none only when a hand is.
+// Each summary is the mean and worst of the runs `run_experiment` makes for its situations (a fit
+// each, where the grid fits once per experiment and method), and counts a situation as further
+// than none only when a hand is.
 TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
   std::vector<GridSummary> rows;
   ASSERT_EQ(run_meeting_grid(default_paper_settings(), {}, rows), Status::Ok);
@@ -46,8 +47,7 @@ TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
     int further = 0;
     for (const Situation& situation : situations) {
       PaperSettings settings = default_paper_settings();
-      settings.meet = situation.meet;
-      settings.start_shift = situation.start_shift;
+      settings.situation = situation;
       ExperimentResult r;
       ExperimentResult none;
       runs.push_back(situation.meet);

@@ -72,7 +72,7 @@ TEST(PaperClaims, TheFollowerMeetsItsLeaderOnlyWithTheRelativeFrame) {
 // (4, 4.5) for none and ctrl; the bound is 2 % of the 8-unit workspace.
 TEST(PaperClaims, EveryMethodReachesAMeetingPointTheDemonstrationsCover) {
   PaperSettings settings = default_paper_settings();
-  settings.meet = Eigen::Vector2d(4.0, 4.5);
+  settings.situation.meet = Eigen::Vector2d(4.0, 4.5);
   for (const auto& [method, r] : run_all("bezier2d", settings)) {
     EXPECT_LT(worse_meet_error(r), 0.16) << to_string(method);
   }
