@@ -14,7 +14,10 @@ if(FLAGS)
   list(APPEND configure "-DCMAKE_CXX_FLAGS=${FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${FLAGS}")
 endif()
 set(steps configure build)
-set(build ${CMAKE_COMMAND} --build ${BINARY})
+# Every core: in the bare-metal stages the images' build is the only test running (the others
+# wait on it as a fixture), and built one file at a time it was half of each stage.
+cmake_host_system_information(RESULT cores QUERY NUMBER_OF_LOGICAL_CORES)
+set(build ${CMAKE_COMMAND} --build ${BINARY} --parallel ${cores})
 if(TARGET)
   separate_arguments(run UNIX_COMMAND "${EMULATOR}")
   list(APPEND run ${BINARY}/${TARGET})
