@@ -6,6 +6,7 @@
 #include <iostream>
 #include <offline/demonstration_file.hpp>
 #include <offline/figure.hpp>
+#include <offline/json_array.hpp>
 #include <offline/output_set.hpp>
 #include <offline/run_review.hpp>
 
@@ -23,10 +24,6 @@ namespace {
 
 double rms(const Eigen::VectorXd& v) {
   return std::sqrt(v.squaredNorm() / static_cast<double>(v.size()));
-}
-
-std::vector<double> list(const Eigen::VectorXd& v) {
-  return {v.begin(), v.end()};
 }
 
 // `hand` heads the table when a run has two.
@@ -52,10 +49,10 @@ void print_review(const offline::RunReview& r, const std::string& hand) {
 }
 
 nlohmann::json review_json(const offline::RunReview& r) {
-  return {{"time_s", list(r.time)},
-          {"phase", list(r.phase)},
-          {"distance_m", list(r.distance)},
-          {"tracking_error_m", list(r.tracking_error)}};
+  return {{"time_s", offline::json_array(r.time)},
+          {"phase", offline::json_array(r.phase)},
+          {"distance_m", offline::json_array(r.distance)},
+          {"tracking_error_m", offline::json_array(r.tracking_error)}};
 }
 
 void print_hands(const offline::HandsReview& hands) {
@@ -126,7 +123,7 @@ int review_command(std::span<char* const> arguments) {
       const nlohmann::json j{{"logged_cycles", l.logged_cycles},
                              {"left", review_json(l)},
                              {"right", review_json(r)},
-                             {"hand_distance_error_m", list(hands.error)}};
+                             {"hand_distance_error_m", offline::json_array(hands.error)}};
       std::printf("%s\n", j.dump().c_str());
     } else {
       std::printf("%s: %zu cycles logged, %td commanded; both arms\n", log.c_str(), l.logged_cycles,

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdio>
+#include <offline/json_array.hpp>
 #include <offline/meeting_grid.hpp>
 #include <offline/synthetic_demonstrations.hpp>
 #include <offline/task.hpp>
@@ -27,10 +28,6 @@ std::vector<Eigen::VectorXd> meeting_offsets(int dimension) {
     }
   }
   return out;
-}
-
-std::vector<double> list(const Eigen::VectorXd& v) {
-  return {v.data(), v.data() + v.size()};
 }
 
 struct Accumulator {
@@ -164,8 +161,8 @@ std::string meeting_grid_json(const std::vector<GridSummary>& rows) {
     for (const GridRun& run : r.runs) {
       const Situation& s = run.situation;
       const MotionMetrics& m = run.result.metrics;
-      runs.push_back({{"meet", list(s.meet)},
-                      {"start_shift", {list(s.start_shift[0]), list(s.start_shift[1])}},
+      runs.push_back({{"meet", json_array(s.meet)},
+                      {"start_shift", {json_array(s.start_shift[0]), json_array(s.start_shift[1])}},
                       {"final_gap", m.final_gap},
                       {"meet_error_left", m.meet_error_left},
                       {"meet_error_right", m.meet_error_right},

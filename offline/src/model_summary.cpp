@@ -1,5 +1,6 @@
 #include <cmath>
 #include <offline/frame_layout.hpp>
+#include <offline/json_array.hpp>
 #include <offline/model_summary.hpp>
 
 #include <nlohmann/json.hpp>
@@ -10,10 +11,6 @@
 namespace birp::offline {
 
 namespace {
-
-nlohmann::json as_list(const Eigen::VectorXd& v) {
-  return nlohmann::json(std::vector<double>(v.data(), v.data() + v.size()));
-}
 
 template <int D>
 nlohmann::json section(const OfflinePhaseModel<D>& m, bool components) {
@@ -29,8 +26,8 @@ nlohmann::json section(const OfflinePhaseModel<D>& m, bool components) {
     for (std::size_t j = 0; j < m.frames; ++j) {
       const auto& conditional = c.in_frame[j];
       in_frames.push_back(
-          {{"position", as_list(conditional.mean_at(c.phase_mean).template head<D>())},
-           {"std", as_list(conditional.covariance.diagonal().template head<D>().cwiseSqrt())}});
+          {{"position", json_array(conditional.mean_at(c.phase_mean).template head<D>())},
+           {"std", json_array(conditional.covariance.diagonal().template head<D>().cwiseSqrt())}});
     }
     list.push_back({{"prior", c.prior},
                     {"phase_mean", c.phase_mean},

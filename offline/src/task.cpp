@@ -1,4 +1,5 @@
 #include <offline/arm_pose.hpp>
+#include <offline/json_array.hpp>
 #include <offline/output_set.hpp>
 #include <offline/task.hpp>
 #include <offline/whole_file.hpp>
@@ -24,10 +25,6 @@ TaskObject object_pose(const DemonstrationSet& set, const Demonstration& demo,
   TaskObject o{spec.label(), track.position.col(t), Eigen::Quaterniond::Identity()};
   if (!track.orientation.empty()) o.orientation = track.orientation[static_cast<std::size_t>(t)];
   return o;
-}
-
-nlohmann::json vector_json(const Eigen::VectorXd& v) {
-  return std::vector<double>(v.data(), v.data() + v.size());
 }
 
 Eigen::VectorXd vector_from(const nlohmann::json& j, int size, const std::string& what) {
@@ -150,13 +147,13 @@ void write_task(const Task& task, const std::filesystem::path& path) {
 std::string task_json(const Task& task) {
   nlohmann::json j;
   j["dimension"] = task.dimension;
-  j["start"] = {{"left", vector_json(task.start[0])}, {"right", vector_json(task.start[1])}};
-  j["end"] = {{"left", vector_json(task.end[0])}, {"right", vector_json(task.end[1])}};
+  j["start"] = {{"left", json_array(task.start[0])}, {"right", json_array(task.start[1])}};
+  j["end"] = {{"left", json_array(task.end[0])}, {"right", json_array(task.end[1])}};
   j["objects"] = nlohmann::json::array();
   for (const TaskObject& o : task.objects) {
     const Eigen::Quaterniond& q = o.orientation;
     j["objects"].push_back({{"name", o.name},
-                            {"position", vector_json(o.position)},
+                            {"position", json_array(o.position)},
                             {"orientation", {q.x(), q.y(), q.z(), q.w()}}});
   }
   return j.dump(1);

@@ -36,23 +36,26 @@ TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
   ASSERT_EQ(run_meeting_grid(default_paper_settings(), {}, rows), Status::Ok);
   ASSERT_EQ(rows.size(), 12U);
   const std::vector<Situation> situations = held_out_situations(2);
+  const auto run_in = [](const Situation& situation, Coordination method, ExperimentResult& r) {
+    PaperSettings settings = default_paper_settings();
+    settings.situation = situation;
+    return run_experiment(settings, "bezier2d", method, r);
+  };
+  std::vector<ExperimentResult> alone(situations.size());
+  for (std::size_t i = 0; i < situations.size(); ++i)
+    ASSERT_EQ(run_in(situations[i], Coordination::None, alone[i]), Status::Ok);
   for (const Coordination method : {Coordination::None, Coordination::All}) {
     const auto row = std::find_if(rows.begin(), rows.end(), [&](const GridSummary& r) {
       return r.experiment == "bezier2d" && r.method == method;
     });
     ASSERT_NE(row, rows.end());
-    std::vector<Eigen::VectorXd> runs;
     double gap = 0.0;
     double worst = 0.0;
     int further = 0;
-    for (const Situation& situation : situations) {
-      PaperSettings settings = default_paper_settings();
-      settings.situation = situation;
+    for (std::size_t i = 0; i < situations.size(); ++i) {
       ExperimentResult r;
-      ExperimentResult none;
-      runs.push_back(situation.meet);
-      ASSERT_EQ(run_experiment(settings, "bezier2d", method, r), Status::Ok);
-      ASSERT_EQ(run_experiment(settings, "bezier2d", Coordination::None, none), Status::Ok);
+      ASSERT_EQ(run_in(situations[i], method, r), Status::Ok);
+      const ExperimentResult& none = alone[i];
       gap += r.metrics.final_gap;
       worst = std::max({worst, r.metrics.meet_error_left, r.metrics.meet_error_right});
       if (r.metrics.meet_error_left > none.metrics.meet_error_left + 5e-4 ||
@@ -64,11 +67,11 @@ TEST(MeetingGrid, SummariesAreTheRunsOfEachSituation) {
     EXPECT_NEAR(row->mean.final_gap, gap / 27.0, 1e-12) << to_string(method);
     EXPECT_EQ(row->worst_meet_error, worst) << to_string(method);
     EXPECT_EQ(row->further_than_none, further) << to_string(method);
-    ASSERT_EQ(row->runs.size(), runs.size());
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      EXPECT_EQ(row->runs[i].situation.meet, runs[i]) << i;
+    ASSERT_EQ(row->runs.size(), situations.size());
+    for (std::size_t i = 0; i < situations.size(); ++i) {
+      EXPECT_EQ(row->runs[i].situation.meet, situations[i].meet) << i;
       const std::vector<double>& measured = row->runs[i].result.meet;
-      EXPECT_EQ(Eigen::Map<const Eigen::VectorXd>(measured.data(), 2), runs[i]) << i;
+      EXPECT_EQ(Eigen::Map<const Eigen::VectorXd>(measured.data(), 2), situations[i].meet) << i;
     }
   }
   const nlohmann::json j = nlohmann::json::parse(meeting_grid_json(rows));
