@@ -16,6 +16,8 @@ const char* to_string(Status status) {
       return "fixed capacity exceeded";
     case Status::Unreachable:
       return "target unreachable";
+    case Status::NotConverged:
+      return "iteration did not converge";
     case Status::BadMagic:
       return "not a birp model blob (bad magic)";
     case Status::UnsupportedVersion:

@@ -33,6 +33,7 @@ include(embed_golden_blob.cmake)
 birp_embed_golden_blob(model_v1_d3 ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 birp_mcu_image(birp_mcu_checks checks_main.cpp check.cpp product_of_experts_check.cpp
+               pose_product_check.cpp
                tracking_check.cpp inverse_kinematics_check.cpp model_blob_check.cpp
                controller_precision_check.cpp)
 target_link_libraries(birp_mcu_checks PRIVATE birp::runtime)

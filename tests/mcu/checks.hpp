@@ -9,6 +9,8 @@ namespace birp::mcu {
 template <typename S>
 void check_product_of_experts(Checker& checker);
 template <typename S>
+void check_pose_product(Checker& checker);
+template <typename S>
 void check_tracking(Checker& checker);
 template <typename S>
 void check_inverse_kinematics(Checker& checker);

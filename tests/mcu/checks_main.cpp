@@ -11,6 +11,8 @@ int main() {
   static constexpr std::array kChecks{
       Check{"product_of_experts<float>", birp::mcu::check_product_of_experts<float>},
       Check{"product_of_experts<double>", birp::mcu::check_product_of_experts<double>},
+      Check{"pose_product<float>", birp::mcu::check_pose_product<float>},
+      Check{"pose_product<double>", birp::mcu::check_pose_product<double>},
       Check{"tracking<float>", birp::mcu::check_tracking<float>},
       Check{"tracking<double>", birp::mcu::check_tracking<double>},
       Check{"inverse_kinematics<float>", birp::mcu::check_inverse_kinematics<float>},

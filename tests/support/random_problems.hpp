@@ -60,11 +60,24 @@ template <typename S, int N>
   return spd.template cast<S>();
 }
 
+// A uniformly distributed unit quaternion (either sign).
 template <typename S>
-[[nodiscard]] Mat<S, 3, 3> random_rotation(Rng& rng) {
+[[nodiscard]] Eigen::Quaternion<S> random_quaternion(Rng& rng) {
   Eigen::Quaternion<double> q(Eigen::Vector4d(random_matrix<double, 4, 1>(rng)));
   q.normalize();
-  return q.toRotationMatrix().template cast<S>();
+  return q.template cast<S>();
+}
+
+template <typename S>
+[[nodiscard]] Mat<S, 3, 3> random_rotation(Rng& rng) {
+  return random_quaternion<double>(rng).toRotationMatrix().template cast<S>();
+}
+
+// A rotation vector with a uniformly random axis and an angle uniform in [0, max_angle].
+template <typename S>
+[[nodiscard]] Vec<S, 3> random_rotation_vector(Rng& rng, double max_angle) {
+  const Eigen::Vector3d axis = random_matrix<double, 3, 1>(rng).normalized();
+  return (uniform<double>(rng, 0.0, max_angle) * axis).template cast<S>();
 }
 
 // A rotation in D dimensions (D = 1, 2, 3).

@@ -14,7 +14,9 @@
 #include <birp/model_blob_reader.hpp>
 #include <birp/moment_matched_mixture.hpp>
 #include <birp/phase_reference.hpp>
+#include <birp/pose_product_of_experts.hpp>
 #include <birp/product_of_experts.hpp>
+#include <birp/quaternion_mean.hpp>
 #include <birp/task_frame.hpp>
 #include <birp/task_parameters.hpp>
 
@@ -114,6 +116,39 @@ TYPED_TEST(NoAllocation, GaussiansFramesProductsMixtures) {
   EXPECT_EQ((bounded_precision<S, 6>(g.covariance, S(1e-2), S(1e3), m)), Status::Ok);
   EXPECT_EQ((bounded_precision<S, 6>(bad, S(1e-2), S(1e3), m)), Status::NonFinite);
   EXPECT_EQ(scope.allocations(), 0U);
+}
+
+TYPED_TEST(NoAllocation, OrientationMapsMeanAndPoseProduct) {
+  using S = TypeParam;
+  testing::Rng rng(64);
+  std::array<Quaternion<S>, 4> samples;
+  const std::array<S, 4> weights{S(1), S(2), S(0.5), S(1)};
+  std::array<PoseExpert<S>, 3> experts;
+  for (auto& q : samples)
+    q = exp_at<S>(Quaternion<S>::Identity(), testing::random_rotation_vector<S>(rng, 0.5));
+  for (auto& e : experts) {
+    e.mean.orientation =
+        samples[0] * quaternion_exp<S>(testing::random_rotation_vector<S>(rng, 0.5));
+    e.mean.position = testing::random_matrix<S, 3, 1>(rng);
+    e.precision = testing::random_spd<S, kPoseTangent>(rng, 0.2, 20);
+  }
+  const PoseState<S> frame{testing::random_matrix<S, 3, 1>(rng), samples[1]};
+  Quaternion<S> mean;
+  PoseGaussian<S> product;
+  PoseState<S> moved;
+  Mat<S, kPoseTangent, kPoseTangent> m;
+  Mat<S, 3, 3> jacobian;
+
+  const AllocationScope scope;
+  EXPECT_EQ(quaternion_mean<S>(samples, weights, {}, mean), Status::Ok);
+  EXPECT_EQ((multiply_pose_experts<S, 3>(experts, {}, product)), Status::Ok);
+  EXPECT_EQ((multiply_pose_experts<S, 3>(experts, {S(1e-3), 1}, product)), Status::NotConverged);
+  moved = pose_exp(pose_to_world(frame, product.mean), pose_log(frame, product.mean));
+  m = pose_tangent_to_world(frame, product.covariance);
+  jacobian = right_jacobian_inverse<S>(log_at<S>(mean, samples[2]));
+  EXPECT_EQ(scope.allocations(), 0U);
+  EXPECT_TRUE(all_finite(moved));
+  EXPECT_TRUE(m.allFinite() && jacobian.allFinite());
 }
 
 TYPED_TEST(NoAllocation, TrackingFullAndLinearPasses) {
