@@ -61,8 +61,7 @@ void check_general_experts(Checker& checker, testing::Rng& rng) {
   std::array<PoseExpert<S>, P> experts;
   std::array<PoseExpert<S>, P> moved;
   const PoseState<S> scene{testing::random_matrix<S, 3, 1>(rng), testing::random_quaternion<S>(rng),
-                           testing::random_matrix<S, 3, 1>(rng),
-                           testing::random_matrix<S, 3, 1>(rng)};
+                           testing::random_matrix<S, 3, 1>(rng)};  // moving, not turning
   for (std::size_t j = 0; j < P; ++j) {
     const Quaternion<double> q =
         centre * quaternion_exp<double>(testing::random_rotation_vector<double>(rng, 0.5));

@@ -4,10 +4,12 @@
 
 namespace birp {
 
-// A hand's pose and its rate: position, orientation, and linear and angular velocity, both in
-// world axes (docs/method-notes.md "Orientation"). Its tangent vectors have 12 coordinates in
-// the order of kPosePosition..kPoseAngularVelocity; the orientation's is a rotation vector in the
-// base point's own axes, the others are plain differences.
+// A hand's pose and its rate (docs/method-notes.md "Orientation"): position, orientation, the
+// linear velocity in world axes and the angular velocity in the hand's own axes, so that
+// q(t + dt) = q(t) exp(w dt). Its tangent vectors have 12 coordinates in the order of
+// kPosePosition..kPoseAngularVelocity; the orientation's is a rotation vector in the base
+// point's own axes, the others are plain differences. The first six are the pose x = [p; u],
+// the last six its rate, which near the base is du/dt: the layout [x; xdot] of a 6-D state.
 template <typename S>
 struct PoseState {
   Vec<S, 3> position = Vec<S, 3>::Zero();
@@ -52,20 +54,34 @@ template <typename S>
 }
 
 // A frame's pose {b, q_f} (with its velocities) applied to a state given in that frame:
-// p' = R p + b, q' = q_f q, v' = R v + v_f, w' = R w + w_f. The frame's own rotation rate does
-// not add w_f x (R p) to v', as the position-only frames do not either.
+// p' = R p + b, q' = q_f q, v' = R v + v_f, w' = w + R(q)^T w_f: a hand's own angular velocity
+// does not change when its frame is turned, and a turning frame adds its rate, seen in the hand's
+// axes. The frame's rate does not add w_f x (R p) to v', as the position-only frames do not
+// either.
 template <typename S>
 [[nodiscard]] PoseState<S> pose_to_world(const PoseState<S>& frame, const PoseState<S>& local) {
   const Mat<S, 3, 3> r = frame.orientation.toRotationMatrix();
   return {r * local.position + frame.position, (frame.orientation * local.orientation).normalized(),
           r * local.linear_velocity + frame.linear_velocity,
-          r * local.angular_velocity + frame.angular_velocity};
+          local.angular_velocity + local.orientation.conjugate() * frame.angular_velocity};
 }
 
-// The tangent map of pose_to_world: a tangent vector at a local state turned into one at its
-// world image. Position and both velocities turn with R; the orientation's does not, because
-// Log_{q_f g}(q_f q) = Log_g(q) (the body-axes convention). It maps covariances and, being
-// orthonormal, precisions: M' = T M T^T.
+// The inverse: a world state seen in the frame.
+template <typename S>
+[[nodiscard]] PoseState<S> pose_to_frame(const PoseState<S>& frame, const PoseState<S>& world) {
+  const Mat<S, 3, 3> rt = frame.orientation.toRotationMatrix().transpose();
+  const Quaternion<S> local = (frame.orientation.conjugate() * world.orientation).normalized();
+  return {rt * (world.position - frame.position), local,
+          rt * (world.linear_velocity - frame.linear_velocity),
+          world.angular_velocity - local.conjugate() * frame.angular_velocity};
+}
+
+// The tangent map of pose_to_world for a frame that does not turn (w_f = 0): a tangent vector at
+// a local state turned into one at its world image. Position and linear velocity turn with R;
+// the orientation's and the angular velocity's do not, because Log_{q_f g}(q_f q) = Log_g(q)
+// (the body-axes convention). It maps covariances and, being orthonormal, precisions:
+// M' = T M T^T. A turning frame adds d(R(q)^T w_f)/du = [R(q)^T w_f]x to the angular velocity's
+// row, which this leaves out: the first-order effect of the frame's rate on the spread.
 template <typename S>
 [[nodiscard]] Mat<S, kPoseTangent, kPoseTangent> pose_tangent_to_world(
     const PoseState<S>& frame, const Mat<S, kPoseTangent, kPoseTangent>& local) {
@@ -73,7 +89,6 @@ template <typename S>
   Mat<S, kPoseTangent, kPoseTangent> t = Mat<S, kPoseTangent, kPoseTangent>::Identity();
   t.template block<3, 3>(kPosePosition, kPosePosition) = r;
   t.template block<3, 3>(kPoseLinearVelocity, kPoseLinearVelocity) = r;
-  t.template block<3, 3>(kPoseAngularVelocity, kPoseAngularVelocity) = r;
   Mat<S, kPoseTangent, kPoseTangent> world = t * local * t.transpose();
   symmetrize(world);
   return world;

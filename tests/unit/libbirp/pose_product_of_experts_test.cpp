@@ -221,14 +221,15 @@ TEST(PoseProductOfExperts, IsNeverWorseThanTheTransportedFixedPoint) {
   EXPECT_GT(largest_difference, 1e-3);  // the comparison is not between equal points
 }
 
-// Moving the whole scene (a rotation, a translation and a velocity offset) moves the product with
-// it: the experts' means by pose_to_world, their precisions by its tangent map.
+// Moving the whole scene (a rotation, a translation and a linear velocity offset) moves the product
+// with it: the experts' means by pose_to_world, their precisions by its tangent map.
 TYPED_TEST(PoseProductOfExpertsTest, MovesWithTheWholeScene) {
   using S = TypeParam;
   testing::Rng rng(124);
   for (int trial = 0; trial < 20; ++trial) {
     const auto experts = random_experts<S>(rng, 3, 0.6);
-    const PoseState<S> scene = random_state<S>(rng, testing::random_quaternion<S>(rng), 3.1);
+    PoseState<S> scene = random_state<S>(rng, testing::random_quaternion<S>(rng), 3.1);
+    scene.angular_velocity.setZero();  // a turning scene is not a symmetry (pose_state.hpp)
     std::vector<PoseExpert<S>> moved;
     for (const auto& e : experts) {
       moved.push_back(
