@@ -1,23 +1,15 @@
 #pragma once
 
 #include <array>
-#include <numbers>
 #include <span>
 
 #include <birp/bounded_precision.hpp>
-#include <birp/log_weights.hpp>
 #include <birp/phase_model.hpp>
+#include <birp/phase_weights.hpp>
 #include <birp/product_of_experts.hpp>
 #include <birp/task_frame.hpp>
 
 namespace birp {
-
-// The responsibilities h_k(s) of a model's components at one phase (s clamped to [0, 1]).
-template <typename S, int K>
-struct PhaseWeights {
-  S phase = S(0);
-  std::array<S, kSlots<K>> h{};
-};
 
 // A phase model bound to a task: the reference (the moment-matched mean of the per-component
 // products of experts) and its tracking precision at any phase, for any position of the
@@ -61,9 +53,9 @@ class PhaseReference {
     std::array<S, kSlots<P>> weights{};
     for (std::size_t k = 0; k < model.components; ++k) {
       const PhaseComponent<S, D, P>& c = model.component[k];
-      if (!std::isfinite(c.prior) || c.prior < S(0) || !std::isfinite(c.phase_mean) ||
-          !(c.phase_variance > S(0)) || !std::isfinite(c.phase_variance)) {
-        return Status::InvalidArgument;
+      if (const Status s = PhasePrior<S>::make(c.prior, c.phase_mean, c.phase_variance, phase_[k]);
+          !is_ok(s)) {
+        return s;
       }
       for (std::size_t j = 0; j < model.frames; ++j) {
         Mat<S, N, N> precision;
@@ -98,10 +90,6 @@ class PhaseReference {
                                              static_cast<std::size_t>(relative_)))
                                        : Mat<S, N, N>::Zero();
       b.covariance = product.covariance();
-      b.phase_mean = c.phase_mean;
-      b.phase_variance = c.phase_variance;
-      b.log_normalizer =
-          std::log(c.prior) - S(0.5) * std::log(S(2) * std::numbers::pi_v<S> * c.phase_variance);
     }
     components_ = model.components;
     min_precision_ = min_precision;
@@ -112,14 +100,7 @@ class PhaseReference {
 
   [[nodiscard]] Status weights_at(S phase, PhaseWeights<S, K>& out) const {
     if (!bound_) return Status::InvalidArgument;
-    if (!std::isfinite(phase)) return Status::NonFinite;
-    out.phase = phase < S(0) ? S(0) : (phase > S(1) ? S(1) : phase);
-    std::array<S, kSlots<K>> log_weights{};
-    for (std::size_t k = 0; k < components_; ++k) {
-      const S d = out.phase - component_[k].phase_mean;
-      log_weights[k] = component_[k].log_normalizer - S(0.5) * d * d / component_[k].phase_variance;
-    }
-    return normalize_log_weights<S>({log_weights.data(), components_}, {out.h.data(), components_});
+    return phase_weights<S, K>({phase_.data(), components_}, phase, out);
   }
 
   // The reference state at those weights with the relative frame at relative_origin (the other
@@ -153,12 +134,10 @@ class PhaseReference {
     Vec<S, N> mean_slope = Vec<S, N>::Zero();            // m1
     Mat<S, N, N> relative_gain = Mat<S, N, N>::Zero();   // G
     Mat<S, N, N> covariance = Mat<S, N, N>::Identity();  // Sigma_k = Lambda_k^-1
-    S phase_mean = S(0);
-    S phase_variance = S(1);
-    S log_normalizer = S(0);  // log pi_k - log sqrt(2 pi var_k)
   };
 
   std::array<Bound, kSlots<K>> component_{};
+  std::array<PhasePrior<S>, kSlots<K>> phase_{};
   std::size_t components_ = 0;
   int relative_ = -1;
   S min_precision_ = S(1);
