@@ -5,6 +5,8 @@
 
 #include <Eigen/Cholesky>
 
+#include <birp/quaternion_mean.hpp>
+
 namespace birp::offline {
 
 namespace {
@@ -22,12 +24,31 @@ Index count(std::size_t n) {
 struct Workspace {
   MatrixXd centred;
   MatrixXd weighted;
+  MatrixXd chart;
   Eigen::RowVectorXd row;
 };
 
+// The Karcher mean's bound: EM's first M-steps see widely spread bins.
+constexpr ManifoldIteration<double> kKarcherIteration{1e-10, 100};
+
+// Frame j's data as component k sees it: the data itself without orientation, with it a copy
+// whose tangent rows hold Log_{base_kj}(q_jn).
+const MatrixXd& in_chart(const std::vector<MatrixXd>& data, const OrientationData& orientation,
+                         const TpGmm& model, std::size_t k, std::size_t j, Workspace& ws) {
+  if (orientation.samples.empty()) return data[j];
+  ws.chart = data[j];
+  const Eigen::Quaterniond& base = model.orientation[k][j];
+  for (Index c = 0; c < ws.chart.cols(); ++c) {
+    ws.chart.block<3, 1>(orientation.row, c) =
+        log_at<double>(base, orientation.samples[j][static_cast<std::size_t>(c)]);
+  }
+  return ws.chart;
+}
+
 // log pi_k + sum_j [log N(x_{j,n} | mu_jk, Sigma_jk) - lambda/2 tr(Sigma_jk^-1)]: K x N.
-Status log_joint(const TpGmm& model, const std::vector<MatrixXd>& data, double regularizer,
-                 Workspace& ws, MatrixXd& out) {
+Status log_joint(const TpGmm& model, const std::vector<MatrixXd>& data,
+                 const OrientationData& orientation, double regularizer, Workspace& ws,
+                 MatrixXd& out) {
   const Index n = data[0].cols();
   const auto dim = static_cast<double>(data[0].rows());
   out.resize(count(model.components()), n);
@@ -36,7 +57,7 @@ Status log_joint(const TpGmm& model, const std::vector<MatrixXd>& data, double r
     for (std::size_t j = 0; j < data.size(); ++j) {
       const Eigen::LLT<MatrixXd> factor(model.covariance[k][j]);
       if (factor.info() != Eigen::Success) return Status::NotPositiveDefinite;
-      ws.centred = data[j].colwise() - model.mean[k][j];
+      ws.centred = in_chart(data, orientation, model, k, j, ws).colwise() - model.mean[k][j];
       factor.matrixL().solveInPlace(ws.centred);  // whitened
       const double log_det = 2.0 * factor.matrixLLT().diagonal().array().log().sum();
       // tr(Sigma^-1) = |L^-1|_F^2
@@ -67,8 +88,8 @@ double normalize_columns(MatrixXd& log_joint) {
   return total;
 }
 
-void m_step(const std::vector<MatrixXd>& data, const MatrixXd& responsibility, double regularizer,
-            Workspace& ws, TpGmm& model) {
+Status m_step(const std::vector<MatrixXd>& data, const OrientationData& orientation,
+              const MatrixXd& responsibility, double regularizer, Workspace& ws, TpGmm& model) {
   const auto n = static_cast<double>(data[0].cols());
   for (std::size_t k = 0; k < model.components(); ++k) {
     const VectorXd w = responsibility.row(count(k)).transpose();
@@ -77,8 +98,15 @@ void m_step(const std::vector<MatrixXd>& data, const MatrixXd& responsibility, d
     model.prior[count(k)] = weight / n;
     if (!(weight > 0.0)) continue;
     for (std::size_t j = 0; j < data.size(); ++j) {
-      const VectorXd mu = data[j] * w / weight;
-      ws.centred = data[j].colwise() - mu;
+      if (!orientation.samples.empty()) {
+        const Status s = quaternion_mean<double>(orientation.samples[j],
+                                                 {w.data(), static_cast<std::size_t>(w.size())},
+                                                 kKarcherIteration, model.orientation[k][j]);
+        if (!is_ok(s)) return s;
+      }
+      const MatrixXd& chart = in_chart(data, orientation, model, k, j, ws);
+      const VectorXd mu = chart * w / weight;
+      ws.centred = chart.colwise() - mu;
       ws.weighted = ws.centred * w.asDiagonal();
       MatrixXd sigma = ws.weighted * ws.centred.transpose() / weight;
       sigma.diagonal().array() += regularizer;
@@ -86,35 +114,57 @@ void m_step(const std::vector<MatrixXd>& data, const MatrixXd& responsibility, d
       model.covariance[k][j] = 0.5 * (sigma + sigma.transpose());
     }
   }
+  return Status::Ok;
 }
 
-Status check_data(const std::vector<MatrixXd>& data) {
+Status check_orientation(const std::vector<MatrixXd>& data, const OrientationData& orientation) {
+  if (orientation.samples.empty()) return Status::Ok;
+  if (orientation.samples.size() != data.size() || orientation.row < 1 ||
+      orientation.row + 3 > data[0].rows()) {
+    return Status::InvalidArgument;
+  }
+  for (const auto& frame : orientation.samples) {
+    if (static_cast<Index>(frame.size()) != data[0].cols()) return Status::InvalidArgument;
+    for (const Eigen::Quaterniond& q : frame) {
+      if (!q.coeffs().allFinite()) return Status::NonFinite;
+      if (std::abs(q.norm() - 1.0) > 1e-6) return Status::InvalidArgument;
+    }
+  }
+  return Status::Ok;
+}
+
+Status check_data(const std::vector<MatrixXd>& data, const OrientationData& orientation) {
   if (data.empty() || data[0].rows() < 2 || data[0].cols() < 1) return Status::InvalidArgument;
   for (const MatrixXd& d : data) {
     if (d.rows() != data[0].rows() || d.cols() != data[0].cols()) return Status::InvalidArgument;
     if (!d.allFinite()) return Status::NonFinite;
     if (d.row(0) != data[0].row(0)) return Status::InvalidArgument;  // one phase for all frames
   }
-  return Status::Ok;
+  return check_orientation(data, orientation);
 }
 
 }  // namespace
 
 Status tp_gmm_log_likelihood(const TpGmm& model, const std::vector<MatrixXd>& data, double& out,
-                             double regularizer) {
-  if (const Status s = check_data(data); !is_ok(s)) return s;
+                             double regularizer, const OrientationData& orientation) {
+  if (const Status s = check_data(data, orientation); !is_ok(s)) return s;
   if (model.frames() != data.size() || model.components() == 0) return Status::InvalidArgument;
+  if (!orientation.samples.empty() && model.orientation.size() != model.components()) {
+    return Status::InvalidArgument;
+  }
   MatrixXd joint;
   Workspace ws;
-  if (const Status s = log_joint(model, data, regularizer, ws, joint); !is_ok(s)) return s;
+  if (const Status s = log_joint(model, data, orientation, regularizer, ws, joint); !is_ok(s)) {
+    return s;
+  }
   out = normalize_columns(joint);
   return std::isfinite(out) ? Status::Ok : Status::NonFinite;
 }
 
 Status fit_tp_gmm(const std::vector<MatrixXd>& data, const EmOptions& options, TpGmm& model,
-                  EmReport& report) {
+                  EmReport& report, const OrientationData& orientation) {
   report = {};
-  if (const Status s = check_data(data); !is_ok(s)) return s;
+  if (const Status s = check_data(data, orientation); !is_ok(s)) return s;
   if (options.components < 1 || options.max_iterations < 1 || !(options.regularizer >= 0.0) ||
       !(options.tolerance >= 0.0)) {
     return Status::InvalidArgument;
@@ -135,12 +185,18 @@ Status fit_tp_gmm(const std::vector<MatrixXd>& data, const EmOptions& options, T
   model.prior = VectorXd::Zero(count(k_count));
   model.mean.assign(k_count, std::vector<VectorXd>(data.size()));
   model.covariance.assign(k_count, std::vector<MatrixXd>(data.size()));
+  model.orientation.assign(orientation.samples.empty() ? 0 : k_count,
+                           std::vector<Eigen::Quaterniond>(data.size()));
   Workspace ws;
-  m_step(data, responsibility, options.regularizer, ws, model);
+  if (const Status s = m_step(data, orientation, responsibility, options.regularizer, ws, model);
+      !is_ok(s)) {
+    return s;
+  }
   MatrixXd plain;
   for (int iteration = 1;; ++iteration) {
-    if (const Status s = log_joint(model, data, 0.0, ws, plain); !is_ok(s)) return s;
-    if (const Status s = log_joint(model, data, options.regularizer, ws, responsibility);
+    if (const Status s = log_joint(model, data, orientation, 0.0, ws, plain); !is_ok(s)) return s;
+    if (const Status s =
+            log_joint(model, data, orientation, options.regularizer, ws, responsibility);
         !is_ok(s)) {
       return s;
     }
@@ -158,7 +214,10 @@ Status fit_tp_gmm(const std::vector<MatrixXd>& data, const EmOptions& options, T
       }
     }
     if (iteration == options.max_iterations) return Status::Ok;
-    m_step(data, responsibility, options.regularizer, ws, model);
+    if (const Status s = m_step(data, orientation, responsibility, options.regularizer, ws, model);
+        !is_ok(s)) {
+      return s;
+    }
   }
 }
 

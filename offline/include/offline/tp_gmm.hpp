@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <birp/status.hpp>
 
@@ -16,9 +17,22 @@ struct TpGmm {
   Eigen::VectorXd prior;                           // K
   std::vector<std::vector<Eigen::VectorXd>> mean;  // [k][j]
   std::vector<std::vector<Eigen::MatrixXd>> covariance;
+  // With orientation (OrientationData): [k][j] the component's mean orientation in frame j, the
+  // point whose tangent space its mean and covariance live in. Empty without.
+  std::vector<std::vector<Eigen::Quaterniond>> orientation;
 
   [[nodiscard]] std::size_t components() const { return mean.size(); }
   [[nodiscard]] std::size_t frames() const { return mean.empty() ? 0 : mean[0].size(); }
+};
+
+// Orientations observed in the frames, for EM on the manifold (docs/method-notes.md
+// "Orientation"). Rows [row, row + 3) of every frame's data are then not data but a chart: for
+// component k and frame j, EM puts Log_{base_kj}(q_jn) there, base_kj being the component's mean
+// orientation in that frame (the weighted Karcher mean of the M-step). Empty samples: no
+// orientation.
+struct OrientationData {
+  Eigen::Index row = 1;
+  std::vector<std::vector<Eigen::Quaterniond>> samples;  // [frame][sample], unit, either sign
 };
 
 struct EmOptions {
@@ -51,15 +65,23 @@ struct EmReport {
 // against the data's spread. It equals the log-likelihood at lambda = 0; convergence is judged
 // on it.
 //
+// With orientation, the M-step's mean orientation is the weighted Karcher mean, the mean and
+// covariance of all rows are taken in its tangent space. That is the M-step of pbdlib's
+// Riemannian GMMs. It is exact for the Euclidean rows but not for the orientation: the Karcher
+// mean ignores the covariance's shape and the sphere's curvature, so the objective may fall by a
+// little from one iteration to the next (EmReport shows it).
+//
 // InvalidArgument for inconsistent sizes, fewer samples than a bin needs, or a bad option;
 // NonFinite for NaN data; NotPositiveDefinite when a covariance degenerates (only possible with
-// regularizer 0).
+// regularizer 0); NotConverged when a Karcher mean does not converge.
 [[nodiscard]] Status fit_tp_gmm(const std::vector<Eigen::MatrixXd>& data, const EmOptions& options,
-                                TpGmm& model, EmReport& report);
+                                TpGmm& model, EmReport& report,
+                                const OrientationData& orientation = {});
 
 // log p(data | model) summed over samples; with a regularizer, EM's objective instead.
 [[nodiscard]] Status tp_gmm_log_likelihood(const TpGmm& model,
                                            const std::vector<Eigen::MatrixXd>& data, double& out,
-                                           double regularizer = 0.0);
+                                           double regularizer = 0.0,
+                                           const OrientationData& orientation = {});
 
 }  // namespace birp::offline
