@@ -2,23 +2,71 @@
 #include <offline/phase_samples.hpp>
 #include <stdexcept>
 
+#include <birp/unit_quaternion.hpp>
+
 namespace birp::offline {
+
+namespace {
+
+// Where query time t falls: sample i and the fraction a of the way to sample i + 1 (a = 0 with
+// a single sample). `i` carries over from the previous, earlier, query.
+struct Bracket {
+  std::size_t i = 0;
+  double a = 0.0;
+};
+
+Bracket bracket(const std::vector<double>& time, double query, std::size_t from) {
+  const double t = std::clamp(query, time.front(), time.back());
+  std::size_t i = t < time[from] ? 0 : from;
+  while (i + 2 < time.size() && time[i + 1] < t)
+    ++i;
+  return {i, time.size() < 2 ? 0.0 : (t - time[i]) / (time[i + 1] - time[i])};
+}
+
+}  // namespace
 
 Eigen::MatrixXd interpolate_positions(const std::vector<double>& time,
                                       const Eigen::MatrixXd& positions,
                                       const std::vector<double>& query) {
   Eigen::MatrixXd out(positions.rows(), static_cast<Eigen::Index>(query.size()));
-  std::size_t i = 0;
+  Bracket b;
   for (std::size_t q = 0; q < query.size(); ++q) {
-    const double t = std::clamp(query[q], time.front(), time.back());
-    if (t < time[i]) i = 0;
-    while (i + 2 < time.size() && time[i + 1] < t)
-      ++i;
-    const double a = time.size() < 2 ? 0.0 : (t - time[i]) / (time[i + 1] - time[i]);
-    const auto c = static_cast<Eigen::Index>(i);
+    b = bracket(time, query[q], b.i);
+    const auto c = static_cast<Eigen::Index>(b.i);
     out.col(static_cast<Eigen::Index>(q)) =
         time.size() < 2 ? positions.col(0).eval()
-                        : ((1 - a) * positions.col(c) + a * positions.col(c + 1)).eval();
+                        : ((1 - b.a) * positions.col(c) + b.a * positions.col(c + 1)).eval();
+  }
+  return out;
+}
+
+std::vector<Eigen::Quaterniond> interpolate_orientations(
+    const std::vector<double>& time, const std::vector<Eigen::Quaterniond>& orientations,
+    const std::vector<double>& query) {
+  std::vector<Eigen::Quaterniond> out;
+  out.reserve(query.size());
+  Bracket b;
+  for (const double t : query) {
+    b = bracket(time, t, b.i);
+    const Eigen::Quaterniond q =
+        time.size() < 2 ? orientations[0]
+                        : orientations[b.i].slerp(b.a, orientations[b.i + 1]);  // shortest arc
+    out.push_back(out.empty() ? in_hemisphere_of<double>(q, Eigen::Quaterniond::Identity())
+                              : in_hemisphere_of<double>(q, out.back()));
+  }
+  return out;
+}
+
+Eigen::MatrixXd angular_velocities(const std::vector<Eigen::Quaterniond>& orientations, double dt) {
+  const auto n = static_cast<Eigen::Index>(orientations.size());
+  Eigen::MatrixXd out(3, n);
+  for (Eigen::Index t = 0; t < n; ++t) {
+    const Eigen::Index a = t == 0 ? 0 : t - 1;
+    const Eigen::Index b = t + 1 == n ? t : t + 1;
+    const auto& qa = orientations[static_cast<std::size_t>(a)];
+    const auto& qb = orientations[static_cast<std::size_t>(b)];
+    out.col(t) = b == a ? Eigen::Vector3d::Zero()
+                        : (log_at<double>(qa, qb) / (static_cast<double>(b - a) * dt)).eval();
   }
   return out;
 }
@@ -54,6 +102,16 @@ PhaseSamples resample_demonstrations(const DemonstrationSet& set, int samples) {
       states[h] =
           states_from_positions(interpolate_positions(demo.time, demo.arm[h].position, query), dt);
     out.states.push_back(std::move(states));
+    if (set.has_orientation) {
+      std::array<std::vector<Eigen::Quaterniond>, 2> orientations;
+      std::array<Eigen::MatrixXd, 2> rates;
+      for (std::size_t h = 0; h < 2; ++h) {
+        orientations[h] = interpolate_orientations(demo.time, demo.arm[h].orientation, query);
+        rates[h] = angular_velocities(orientations[h], dt);
+      }
+      out.orientations.push_back(std::move(orientations));
+      out.angular_velocities.push_back(std::move(rates));
+    }
   }
   return out;
 }
