@@ -15,6 +15,7 @@
 #include <birp/moment_matched_mixture.hpp>
 #include <birp/phase_reference.hpp>
 #include <birp/pose_product_of_experts.hpp>
+#include <birp/pose_reference.hpp>
 #include <birp/product_of_experts.hpp>
 #include <birp/quaternion_mean.hpp>
 #include <birp/task_frame.hpp>
@@ -118,7 +119,7 @@ TYPED_TEST(NoAllocation, GaussiansFramesProductsMixtures) {
   EXPECT_EQ(scope.allocations(), 0U);
 }
 
-TYPED_TEST(NoAllocation, OrientationMapsMeanAndPoseProduct) {
+TYPED_TEST(NoAllocation, OrientationMapsMeanProductAndReference) {
   using S = TypeParam;
   testing::Rng rng(64);
   std::array<Quaternion<S>, 4> samples;
@@ -139,7 +140,25 @@ TYPED_TEST(NoAllocation, OrientationMapsMeanAndPoseProduct) {
   Mat<S, kPoseTangent, kPoseTangent> m;
   Mat<S, 3, 3> jacobian;
 
+  PoseModel<S, 2, 3> model;
+  model.chart.components = 2;
+  model.chart.frames = 2;
+  model.chart.frame[1].kind = FrameKind::Relative;
+  for (std::size_t k = 0; k < 2; ++k) {
+    model.chart.component[k] = {S(0.5), S(0.25) + S(0.5) * S(k), S(0.1), {}};
+    for (std::size_t j = 0; j < 2; ++j) {
+      model.chart.component[k].in_frame[j].offset = testing::random_matrix<S, 12, 1>(rng, 0.1);
+      model.base[k][j] = samples[k + j];
+    }
+  }
+  const std::array<PoseState<S>, 2> frames{frame, {}};
+  PoseReference<S, 2, 3> reference;
+  PhaseWeights<S, 2> phase;
+
   const AllocationScope scope;
+  EXPECT_EQ(reference.bind(model, frames), Status::Ok);
+  EXPECT_EQ(reference.weights_at(S(0.4), phase), Status::Ok);
+  EXPECT_EQ(reference.mean(phase, experts[0].mean, {}, product), Status::Ok);
   EXPECT_EQ(quaternion_mean<S>(samples, weights, {}, mean), Status::Ok);
   EXPECT_EQ((multiply_pose_experts<S, 3>(experts, {}, product)), Status::Ok);
   EXPECT_EQ((multiply_pose_experts<S, 3>(experts, {S(1e-3), 1}, product)), Status::NotConverged);
