@@ -25,6 +25,7 @@ add_library(birp_offline STATIC
   src/npy_table.cpp
   src/paper_experiments.cpp
   src/phase_samples.cpp
+  src/pose_fitting.cpp
   src/robot_mapping.cpp
   src/run_review.cpp
   src/sigma_sweep.cpp

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <birp/bimanual_model.hpp>
+#include <birp/pose_model.hpp>
 #include <birp/task_parameters.hpp>
 
 namespace birp::offline {
@@ -22,5 +23,6 @@ template <int D>
 using OfflinePhaseModel = PhaseModel<double, D, kMaxComponents, kMaxFrames>;
 template <int D>
 using OfflineTask = TaskParameters<double, D, kMaxObjects>;
+using OfflinePoseModel = PoseModel<double, kMaxComponents, kMaxFrames>;
 
 }  // namespace birp::offline
