@@ -54,15 +54,15 @@ template <typename S>
 }
 
 // A frame's pose {b, q_f} (with its velocities) applied to a state given in that frame:
-// p' = R p + b, q' = q_f q, v' = R v + v_f, w' = w + R(q)^T w_f: a hand's own angular velocity
-// does not change when its frame is turned, and a turning frame adds its rate, seen in the hand's
-// axes. The frame's rate does not add w_f x (R p) to v', as the position-only frames do not
-// either.
+// p' = R p + b, q' = q_f q, v' = R (v + w_f x p) + v_f, w' = w + R(q)^T w_f: a point fixed in
+// a turning frame moves with it, a hand's own angular velocity does not change when its frame
+// is turned, and a turning frame adds its rate, seen in the hand's axes.
 template <typename S>
 [[nodiscard]] PoseState<S> pose_to_world(const PoseState<S>& frame, const PoseState<S>& local) {
   const Mat<S, 3, 3> r = frame.orientation.toRotationMatrix();
   return {r * local.position + frame.position, (frame.orientation * local.orientation).normalized(),
-          r * local.linear_velocity + frame.linear_velocity,
+          r * (local.linear_velocity + frame.angular_velocity.cross(local.position)) +
+              frame.linear_velocity,
           local.angular_velocity + local.orientation.conjugate() * frame.angular_velocity};
 }
 
@@ -71,17 +71,20 @@ template <typename S>
 [[nodiscard]] PoseState<S> pose_to_frame(const PoseState<S>& frame, const PoseState<S>& world) {
   const Mat<S, 3, 3> rt = frame.orientation.toRotationMatrix().transpose();
   const Quaternion<S> local = (frame.orientation.conjugate() * world.orientation).normalized();
-  return {rt * (world.position - frame.position), local,
-          rt * (world.linear_velocity - frame.linear_velocity),
-          world.angular_velocity - local.conjugate() * frame.angular_velocity};
+  const Vec<S, 3> position = rt * (world.position - frame.position);
+  return {
+      position, local,
+      rt * (world.linear_velocity - frame.linear_velocity) - frame.angular_velocity.cross(position),
+      world.angular_velocity - local.conjugate() * frame.angular_velocity};
 }
 
 // The tangent map of pose_to_world for a frame that does not turn (w_f = 0): a tangent vector at
 // a local state turned into one at its world image. Position and linear velocity turn with R;
 // the orientation's and the angular velocity's do not, because Log_{q_f g}(q_f q) = Log_g(q)
 // (the body-axes convention). It maps covariances and, being orthonormal, precisions:
-// M' = T M T^T. A turning frame adds d(R(q)^T w_f)/du = [R(q)^T w_f]x to the angular velocity's
-// row, which this leaves out: the first-order effect of the frame's rate on the spread.
+// M' = T M T^T. A turning frame adds R [w_f]x to the linear velocity's row (from the position)
+// and [R(q)^T w_f]x to the angular velocity's (from the orientation), which this leaves out: the
+// first-order effect of the frame's rate on the spread.
 template <typename S>
 [[nodiscard]] Mat<S, kPoseTangent, kPoseTangent> pose_tangent_to_world(
     const PoseState<S>& frame, const Mat<S, kPoseTangent, kPoseTangent>& local) {

@@ -30,10 +30,11 @@ TYPED_TEST(PoseStateTest, ToFrameInvertsToWorld) {
   }
 }
 
-// The angular velocity is the hand's own: with q(t) = q_f(t) q_l(t) and both turning at their
-// body rates, q(t + h) = q(t) exp(w' h) to first order, w' from pose_to_world. Checked by
-// stepping both and differencing, in double.
-TEST(PoseState, ATurningFrameAddsItsRateInTheHandsAxes) {
+// The velocities are the world state's rates: with the frame and the local state both moving
+// and turning, stepping both by h and putting the local state into the world again moves the
+// position by v' h and turns the orientation by w' h in the hand's axes, to first order.
+// Checked by differencing, in double.
+TEST(PoseState, TheVelocitiesAreTheRatesOfTheWorldState) {
   testing::Rng rng(132);
   const double h = 1e-7;
   for (int trial = 0; trial < 20; ++trial) {
