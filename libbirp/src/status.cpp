@@ -16,8 +16,6 @@ const char* to_string(Status status) {
       return "fixed capacity exceeded";
     case Status::Unreachable:
       return "target unreachable";
-    case Status::NotConverged:
-      return "iteration did not converge";
     case Status::BadMagic:
       return "not a birp model blob (bad magic)";
     case Status::UnsupportedVersion:
@@ -30,6 +28,8 @@ const char* to_string(Status status) {
       return "model checksum mismatch (corrupt)";
     case Status::DimensionMismatch:
       return "model dimension does not match this build";
+    case Status::NotConverged:
+      return "iteration did not converge";
   }
   return "unknown status";
 }

@@ -28,7 +28,9 @@ struct Workspace {
   Eigen::RowVectorXd row;
 };
 
-// The Karcher mean's bound: EM's first M-steps see widely spread bins.
+// The Karcher mean's bound. Tighter than ManifoldIteration's default because EM's convergence
+// test compares objectives to 1e-12 relative, and looser bases would show as noise there; the
+// iteration count is generous because EM's first M-steps see widely spread bins.
 constexpr ManifoldIteration<double> kKarcherIteration{1e-10, 100};
 
 // Frame j's data as component k sees it: the data itself without orientation, with it a copy
@@ -149,8 +151,11 @@ Status tp_gmm_log_likelihood(const TpGmm& model, const std::vector<MatrixXd>& da
                              double regularizer, const OrientationData& orientation) {
   if (const Status s = check_data(data, orientation); !is_ok(s)) return s;
   if (model.frames() != data.size() || model.components() == 0) return Status::InvalidArgument;
-  if (!orientation.samples.empty() && model.orientation.size() != model.components()) {
-    return Status::InvalidArgument;
+  if (!orientation.samples.empty()) {
+    if (model.orientation.size() != model.components()) return Status::InvalidArgument;
+    for (const auto& bases : model.orientation) {
+      if (bases.size() != model.frames()) return Status::InvalidArgument;
+    }
   }
   MatrixXd joint;
   Workspace ws;

@@ -16,8 +16,19 @@ struct PoseModel {
   static constexpr int kPose = 6;
   using Chart = PhaseModel<S, kPose, K, P>;
 
+  using Bases = std::array<std::array<Quaternion<S>, kSlots<P>>, kSlots<K>>;
+
   Chart chart{};
-  std::array<std::array<Quaternion<S>, kSlots<P>>, kSlots<K>> base{};
+  Bases base = identity_bases();
+
+ private:
+  // Eigen's Quaternion() leaves its coefficients unset; unused slots hold the identity.
+  [[nodiscard]] static Bases identity_bases() {
+    Bases bases;
+    for (auto& component : bases)
+      component.fill(Quaternion<S>::Identity());
+    return bases;
+  }
 };
 
 }  // namespace birp

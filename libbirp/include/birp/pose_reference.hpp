@@ -46,6 +46,7 @@ class PoseReference {
       }
       if (const Status s = validate_frame(frames[j]); !is_ok(s)) return s;
       frame_[j] = frames[j];
+      frame_[j].orientation.normalize();
     }
     for (std::size_t k = 0; k < chart.components; ++k) {
       const PhaseComponent<S, Model::kPose, P>& c = chart.component[k];
@@ -56,12 +57,12 @@ class PoseReference {
       for (std::size_t j = 0; j < chart.frames; ++j) {
         if (!model.base[k][j].coeffs().allFinite()) return Status::NonFinite;
         if (const Status s =
-                invert_positive_definite<S, T>(c.in_frame[j].covariance, local_precision_[k][j]);
+                invert_positive_definite<S, T>(c.in_frame[j].covariance, precision_[k][j]);
             !is_ok(s)) {
           return s;
         }
         if (static_cast<int>(j) != relative_) {
-          world_precision_[k][j] = pose_tangent_to_world(frame_[j], local_precision_[k][j]);
+          precision_[k][j] = pose_tangent_to_world(frame_[j], precision_[k][j]);
         }
       }
     }
@@ -82,8 +83,10 @@ class PoseReference {
   [[nodiscard]] Status mean(const PhaseWeights<S, K>& w, const PoseState<S>& relative,
                             const ManifoldIteration<S>& iteration, PoseGaussian<S>& out) const {
     if (!bound_) return Status::InvalidArgument;
+    PoseState<S> leader = relative;
     if (relative_ >= 0) {
       if (const Status s = validate_frame(relative); !is_ok(s)) return s;
+      leader.orientation.normalize();
     }
     const auto& chart = model_->chart;
     std::array<PoseExpert<S>, kSlots<P>> experts;
@@ -91,21 +94,19 @@ class PoseReference {
     std::array<S, kSlots<K>> weights{};
     std::size_t used = 0;
     PoseGaussian<S> mixture;
-    mixture.mean.position.setZero();
     mixture.covariance.setZero();
     S total = S(0);
     for (std::size_t k = 0; k < chart.components; ++k) {
       if (!(w.h[k] >= S(1e-9))) continue;
       for (std::size_t j = 0; j < chart.frames; ++j) {
         const bool moving = static_cast<int>(j) == relative_;
-        const PoseState<S>& frame = moving ? relative : frame_[j];
+        const PoseState<S>& frame = moving ? leader : frame_[j];
         const Vec<S, T> local = chart.component[k].in_frame[j].mean_at(w.phase);
         const PoseState<S> local_state =
             pose_exp(PoseState<S>{Vec<S, 3>::Zero(), model_->base[k][j]}, local);
-        experts[j] = {
-            pose_to_world(frame, local_state),
-            moving ? pose_tangent_to_world(frame, local_precision_[k][j]) : world_precision_[k][j],
-            chart.frame[j].weight};
+        experts[j] = {pose_to_world(frame, local_state),
+                      moving ? pose_tangent_to_world(frame, precision_[k][j]) : precision_[k][j],
+                      chart.frame[j].weight};
       }
       PoseGaussian<S> product;
       if (const Status s =
@@ -142,7 +143,8 @@ class PoseReference {
   [[nodiscard]] bool uses_relative_frame() const { return relative_ >= 0; }
 
  private:
-  // A frame's pose must be finite with a unit quaternion (to round-off, as decoded from a bus).
+  // A frame's pose must be finite with a unit quaternion (to 1e-4, as decoded from a bus; it is
+  // normalised before use).
   [[nodiscard]] static Status validate_frame(const PoseState<S>& frame) {
     if (!all_finite(frame)) return Status::NonFinite;
     if (std::abs(frame.orientation.norm() - S(1)) > S(1e-4)) return Status::InvalidArgument;
@@ -151,8 +153,9 @@ class PoseReference {
 
   const Model* model_ = nullptr;
   std::array<PoseState<S>, kSlots<P>> frame_{};
-  std::array<std::array<Mat<S, T, T>, kSlots<P>>, kSlots<K>> local_precision_{};
-  std::array<std::array<Mat<S, T, T>, kSlots<P>>, kSlots<K>> world_precision_{};
+  // Per component and frame the expert's precision: in the world for the fixed frames, in the
+  // frame for the relative one (turned per evaluation).
+  std::array<std::array<Mat<S, T, T>, kSlots<P>>, kSlots<K>> precision_{};
   std::array<PhasePrior<S>, kSlots<K>> phase_{};
   int relative_ = -1;
   bool bound_ = false;

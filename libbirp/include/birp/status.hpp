@@ -12,7 +12,6 @@ enum class Status : std::uint8_t {
   InvalidArgument,      // a size, time step, weight or index outside its documented range
   CapacityExceeded,     // more items than the fixed capacity of the instantiation
   Unreachable,          // inverse kinematics stopped short of the target (closest pose returned)
-  NotConverged,         // an iteration on the manifold hit its bound before its tolerance
   // Model blob validation (docs/model-blob.md):
   BadMagic,            // not a birp model blob
   UnsupportedVersion,  // a format major version this reader does not know
@@ -20,6 +19,7 @@ enum class Status : std::uint8_t {
   SizeMismatch,        // truncated, padded, or sizes inconsistent with the declared counts
   BadChecksum,         // the CRC-32 does not match the content
   DimensionMismatch,   // a model for another position dimension than this build's
+  NotConverged,        // an iteration on the manifold hit its bound before its tolerance
 };
 
 [[nodiscard]] constexpr bool is_ok(Status status) {

@@ -296,7 +296,8 @@ TYPED_TEST(PoseProductOfExpertsTest, AWarmStartReachesTheSameProduct) {
     ASSERT_EQ((multiply_pose_experts_from<S, P>(experts, previous.mean, {}, warm, &warm_updates)),
               Status::Ok);
     EXPECT_LT(state_distance<S>(cold.mean, warm.mean),
-              10 * ManifoldIteration<double>{}.tolerance + testing::eps_tolerance<S>(1e4));
+              10 * static_cast<double>(ManifoldIteration<S>{}.tolerance) +
+                  testing::eps_tolerance<S>(1e4));
     EXPECT_LE(warm_updates, cold_updates);
   }
   PoseGaussian<S> out;

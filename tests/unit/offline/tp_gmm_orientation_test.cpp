@@ -125,6 +125,7 @@ TEST(TpGmmOrientation, TurningEverySampleTurnsOnlyTheBases) {
     EXPECT_LT(rotation_distance(turn * model.orientation[k][0], turned_model.orientation[k][0]),
               1e-9);
     EXPECT_LT((model.covariance[k][0] - turned_model.covariance[k][0]).norm(), 1e-9);
+    EXPECT_LT((model.mean[k][0] - turned_model.mean[k][0]).norm(), 1e-9);
   }
 }
 
