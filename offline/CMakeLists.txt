@@ -26,6 +26,7 @@ add_library(birp_offline STATIC
   src/paper_experiments.cpp
   src/phase_samples.cpp
   src/pose_fitting.cpp
+  src/pose_motion.cpp
   src/robot_mapping.cpp
   src/run_review.cpp
   src/sigma_sweep.cpp

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <numbers>
 #include <offline/pose_fitting.hpp>
+#include <offline/pose_motion.hpp>
 #include <offline/synthetic_demonstrations.hpp>
 #include <random>
 
@@ -80,64 +81,135 @@ double angle_between(const Quaterniond& a, const Quaterniond& b) {
   return log_at<double>(a, b).norm();
 }
 
-// The bottle hand seen from the cup hand, from its fitted pose model, in a situation the
-// demonstrations never showed: the cup served 14 cm further and turned by 90 degrees about the
-// vertical.
-struct Served {
-  double position_error = 0;     // m, against kBottleInCup
-  double orientation_error = 0;  // rad, against bottle_in_cup(s)
+// The follower's (the bottle hand's) pose model fitted on the pouring demonstrations, bound to
+// demonstration 0's frames.
+struct FittedFollower {
+  OfflinePoseModel model;
+  std::vector<PoseState<double>> frames;
+  PoseState<double> start;
+  double time_step = 0;
 };
 
-Served serve(const std::string& follower_frames, double phase) {
+FittedFollower fit_follower(const std::string& follower_frames) {
   const DemonstrationSet demos = relative_pouring(8, 7);
   const FrameLayout layout = make_frame_layout("start,end", follower_frames, "", Coordination::None,
                                                kDefaultSigmaRepr, demos);
   FitOptions options;
   options.em.components = 5;
-  OfflinePoseModel model;
+  FittedFollower out;
   EmReport report;
-  EXPECT_EQ(fit_pose_model(demos, layout, Arm::Right, options, model, report), Status::Ok);
-
+  EXPECT_EQ(fit_pose_model(demos, layout, Arm::Right, options, out.model, report), Status::Ok);
   const PhaseSamples samples = resample_demonstrations(demos, options.samples);
-  std::vector<PoseState<double>> frames;
   for (const ModelFrame<double>& frame : layout.arm[index(Arm::Right)]) {
     PoseState<double> pose;
     if (frame.kind != FrameKind::Relative) {
       EXPECT_EQ(fixed_pose_frame(demos, samples, 0, Arm::Right, frame, layout.objects, pose),
                 Status::Ok);
     }
-    frames.push_back(pose);
+    out.frames.push_back(pose);
   }
-  PoseReference<double, kMaxComponents, kMaxFrames> reference;
-  EXPECT_EQ(reference.bind(model, frames), Status::Ok);
-  const PoseState<double> served_cup{Vector3d(0.82 + 0.14, 0.05, 1.02), yaw(std::numbers::pi / 2)};
-  PhaseWeights<double, kMaxComponents> w;
-  EXPECT_EQ(reference.weights_at(phase, w), Status::Ok);
-  PoseGaussian<double> bottle;
-  EXPECT_EQ(reference.mean(w, served_cup, {}, bottle), Status::Ok);
-  const PoseState<double> seen = pose_to_frame(served_cup, bottle.mean);
+  out.start = hand_state(samples, 0, Arm::Right, 0);
+  out.time_step = samples.mean_duration / (options.samples - 1);
+  return out;
+}
+
+// A situation the demonstrations never showed: the cup served 14 cm further and turned by 90
+// degrees about the vertical.
+const PoseState<double> kServedCup{Vector3d(0.82 + 0.14, 0.05, 1.02), yaw(std::numbers::pi / 2)};
+
+// The bottle hand seen from the cup hand, against the demonstrated relative pose at `phase`.
+struct Served {
+  double position_error = 0;     // m, against kBottleInCup
+  double orientation_error = 0;  // rad, against bottle_in_cup(s)
+};
+
+Served seen_from(const PoseState<double>& cup, const PoseState<double>& bottle, double phase) {
+  const PoseState<double> seen = pose_to_frame(cup, bottle);
   return {(seen.position - kBottleInCup).norm(),
           angle_between(seen.orientation, bottle_in_cup(phase))};
 }
 
-// The acceptance of issue 10 for the reference (no tracking yet): with the relative frame the
-// bottle's pose relative to the cup while pouring is the demonstrated one within 1 cm and 3
-// degrees (measured: 1.4 mm, 0.2 degrees); without it (start and end frames, method `none`) the
-// bottle stays where the demonstrations poured (0.33 m and 75 degrees off).
+// The reference pose with the cup already where it is served.
+Served serve(const std::string& follower_frames, double phase) {
+  const FittedFollower follower = fit_follower(follower_frames);
+  PoseReference<double, kMaxComponents, kMaxFrames> reference;
+  EXPECT_EQ(reference.bind(follower.model, follower.frames), Status::Ok);
+  PhaseWeights<double, kMaxComponents> w;
+  EXPECT_EQ(reference.weights_at(phase, w), Status::Ok);
+  PoseGaussian<double> bottle;
+  EXPECT_EQ(reference.mean(w, kServedCup, {}, bottle), Status::Ok);
+  return seen_from(kServedCup, bottle.mean, phase);
+}
+
+// The tracked motion behind a cup carried there: from demonstration 0's start, yawing by 90
+// degrees and moving to kServedCup over the first 70 %, then held.
+Served pour(const std::string& follower_frames, double phase) {
+  const FittedFollower follower = fit_follower(follower_frames);
+  const int steps = kDefaultPhaseSamples;
+  const Vector3d from(0.65, 0.22, 0.95);
+  std::vector<PoseState<double>> cup(steps);
+  for (int t = 0; t < steps; ++t) {
+    const double s = static_cast<double>(t) / (steps - 1);
+    const double a = ramp(s, 0.0, 0.7);
+    cup[static_cast<std::size_t>(t)] = {from + a * (kServedCup.position - from),
+                                        yaw(a * std::numbers::pi / 2)};
+  }
+  for (int t = 0; t < steps; ++t) {  // velocities by central differences
+    const auto i = static_cast<std::size_t>(t);
+    const std::size_t a = t == 0 ? 0 : i - 1;
+    const std::size_t b = t + 1 == steps ? i : i + 1;
+    const double dt = static_cast<double>(b - a) * follower.time_step;
+    cup[i].linear_velocity = (cup[b].position - cup[a].position) / dt;
+    cup[i].angular_velocity = log_at<double>(cup[a].orientation, cup[b].orientation) / dt;
+  }
+  std::vector<PoseState<double>> bottle;
+  EXPECT_EQ(
+      generate_pose_follower(follower.model, follower.frames, cup, follower.start,
+                             TrackingParameters<double>{kDefaultControlCost, 0.0,
+                                                        kDefaultMinPrecision, kDefaultMaxPrecision},
+                             follower.time_step, bottle),
+      Status::Ok);
+  if (bottle.size() != cup.size()) return {1e9, 1e9};
+  const auto t = static_cast<std::size_t>(std::lround(phase * (steps - 1)));
+  return seen_from(cup[t], bottle[t], phase);
+}
+
+// With the relative frame within the bounds (m, degrees), without it far off (more than 10 cm
+// and 45 degrees); the four errors are recorded in the test's XML report.
+void expect_pours(const Served& with, const Served& without, double metres, double degrees) {
+  constexpr double kDegree = std::numbers::pi / 180;
+  ::testing::Test::RecordProperty("relative_position_error_m", std::to_string(with.position_error));
+  ::testing::Test::RecordProperty("relative_orientation_error_deg",
+                                  std::to_string(with.orientation_error / kDegree));
+  ::testing::Test::RecordProperty("none_position_error_m", std::to_string(without.position_error));
+  ::testing::Test::RecordProperty("none_orientation_error_deg",
+                                  std::to_string(without.orientation_error / kDegree));
+  EXPECT_LT(with.position_error, metres);
+  EXPECT_LT(with.orientation_error, degrees * kDegree);
+  EXPECT_GT(without.position_error, 0.1);
+  EXPECT_GT(without.orientation_error, 45 * kDegree);
+}
+
+// The reference: with the relative frame the bottle's pose relative to the cup while pouring is
+// the demonstrated one (measured: 1.4 mm, 0.2 degrees; the bounds, 3 mm and 1 degree, leave
+// room for round-off only); without it (start and end frames, method `none`) the bottle stays
+// where the demonstrations poured (0.33 m and 75 degrees off).
 TEST(PoseFitting, TheBottleTiltsIntoTheTurnedCup) {
   constexpr double kPouring = 0.95;
   const Served with = serve("start,relative", kPouring);
   const Served without = serve("start,end", kPouring);
-  RecordProperty("relative_position_error_m", std::to_string(with.position_error));
-  RecordProperty("relative_orientation_error_deg",
-                 std::to_string(with.orientation_error * 180 / std::numbers::pi));
-  RecordProperty("none_position_error_m", std::to_string(without.position_error));
-  RecordProperty("none_orientation_error_deg",
-                 std::to_string(without.orientation_error * 180 / std::numbers::pi));
-  EXPECT_LT(with.position_error, 0.01);
-  EXPECT_LT(with.orientation_error, 3 * std::numbers::pi / 180);
-  EXPECT_GT(without.position_error, 0.1);
-  EXPECT_GT(without.orientation_error, std::numbers::pi / 4);
+  expect_pours(with, without, 0.003, 1.0);
+}
+
+// Issue 10's acceptance for the turned cup, on the motion LQT tracks behind a cup carried there
+// (the double integrator in the start orientation's chart, pose_motion.hpp): within 1 cm and 3
+// degrees of the demonstrated pose relative to the cup (measured: 8.4 mm, 0.3 degrees, most of it
+// the tracker still catching up after the cup's turn); `none` 0.34 m and 76 degrees off.
+TEST(PoseFitting, TheTrackedBottlePoursIntoTheTurnedCup) {
+  constexpr double kPouring = 0.95;
+  const Served with = pour("start,relative", kPouring);
+  const Served without = pour("start,end", kPouring);
+  expect_pours(with, without, 0.01, 3.0);
 }
 
 // In the relative frame the bottle's observed pose after 70 % of the motion is the one it was
