@@ -23,6 +23,18 @@ Bracket bracket(const std::vector<double>& time, double query, std::size_t from)
   return {i, time.size() < 2 ? 0.0 : (t - time[i]) / (time[i + 1] - time[i])};
 }
 
+// The samples the central difference at sample t of n takes, one-sided at the ends, and the
+// number of steps between them.
+struct Neighbours {
+  Eigen::Index before = 0;
+  Eigen::Index after = 0;
+  [[nodiscard]] double steps() const { return static_cast<double>(after - before); }
+};
+
+Neighbours neighbours(Eigen::Index t, Eigen::Index n) {
+  return {t == 0 ? 0 : t - 1, t + 1 == n ? t : t + 1};
+}
+
 }  // namespace
 
 Eigen::MatrixXd interpolate_positions(const std::vector<double>& time,
@@ -61,12 +73,11 @@ Eigen::MatrixXd angular_velocities(const std::vector<Eigen::Quaterniond>& orient
   const auto n = static_cast<Eigen::Index>(orientations.size());
   Eigen::MatrixXd out(3, n);
   for (Eigen::Index t = 0; t < n; ++t) {
-    const Eigen::Index a = t == 0 ? 0 : t - 1;
-    const Eigen::Index b = t + 1 == n ? t : t + 1;
-    const auto& qa = orientations[static_cast<std::size_t>(a)];
-    const auto& qb = orientations[static_cast<std::size_t>(b)];
-    out.col(t) = b == a ? Eigen::Vector3d::Zero()
-                        : (log_at<double>(qa, qb) / (static_cast<double>(b - a) * dt)).eval();
+    const Neighbours m = neighbours(t, n);
+    const auto& qa = orientations[static_cast<std::size_t>(m.before)];
+    const auto& qb = orientations[static_cast<std::size_t>(m.after)];
+    out.col(t) = m.after == m.before ? Eigen::Vector3d::Zero()
+                                     : (log_at<double>(qa, qb) / (m.steps() * dt)).eval();
   }
   return out;
 }
@@ -77,10 +88,8 @@ Eigen::MatrixXd states_from_positions(const Eigen::MatrixXd& positions, double d
   Eigen::MatrixXd states(2 * d, n);
   states.topRows(d) = positions;
   for (Eigen::Index t = 0; t < n; ++t) {
-    const Eigen::Index a = t == 0 ? 0 : t - 1;
-    const Eigen::Index b = t + 1 == n ? t : t + 1;
-    states.col(t).tail(d) =
-        (positions.col(b) - positions.col(a)) / (static_cast<double>(b - a) * dt);
+    const Neighbours m = neighbours(t, n);
+    states.col(t).tail(d) = (positions.col(m.after) - positions.col(m.before)) / (m.steps() * dt);
   }
   return states;
 }

@@ -154,13 +154,17 @@ Served pour(const std::string& follower_frames, double phase) {
     cup[static_cast<std::size_t>(t)] = {from + a * (kServedCup.position - from),
                                         yaw(a * std::numbers::pi / 2)};
   }
-  for (int t = 0; t < steps; ++t) {  // velocities by central differences
-    const auto i = static_cast<std::size_t>(t);
-    const std::size_t a = t == 0 ? 0 : i - 1;
-    const std::size_t b = t + 1 == steps ? i : i + 1;
-    const double dt = static_cast<double>(b - a) * follower.time_step;
-    cup[i].linear_velocity = (cup[b].position - cup[a].position) / dt;
-    cup[i].angular_velocity = log_at<double>(cup[a].orientation, cup[b].orientation) / dt;
+  Eigen::MatrixXd positions(3, steps);  // the rates as resampling takes them
+  std::vector<Quaterniond> orientations;
+  for (const PoseState<double>& c : cup) {
+    positions.col(static_cast<Eigen::Index>(orientations.size())) = c.position;
+    orientations.push_back(c.orientation);
+  }
+  const Eigen::MatrixXd states = states_from_positions(positions, follower.time_step);
+  const Eigen::MatrixXd rates = angular_velocities(orientations, follower.time_step);
+  for (Eigen::Index t = 0; t < steps; ++t) {
+    cup[static_cast<std::size_t>(t)].linear_velocity = states.col(t).tail<3>();
+    cup[static_cast<std::size_t>(t)].angular_velocity = rates.col(t);
   }
   std::vector<PoseState<double>> bottle;
   EXPECT_EQ(
