@@ -1,7 +1,8 @@
-// Fuzz target: the model blob validator at the offline tool's capacities (2-D and 3-D, as
-// `birp inspect` and `birp generate` read a blob) and at the robot's (birp-runtime's CURI
-// controller), fed any bytes: as they come (the checksum refuses nearly all of them), and with
-// the total size and checksum made to match, so that the field checks behind them are reached.
+// Fuzz target: the model blob validator at the offline tool's capacities (2-D and 3-D position
+// models and pose models, as `birp inspect` and `birp generate` read a blob) and at the robot's
+// (birp-runtime's CURI controller), fed any bytes: as they come (the checksum refuses nearly all of
+// them), and with the total size and checksum made to match, so that the field checks behind them
+// are reached.
 #include <offline/model_capacity.hpp>
 #include <runtime/curi_controller.hpp>
 #include <vector>
@@ -13,19 +14,20 @@
 
 namespace {
 
-template <typename S, int D, int K, int P>
+template <typename Model>
 void read_as(std::span<const std::byte> blob) {
-  static birp::BimanualModel<S, D, K, P> model;  // large: not on the stack
-  const birp::BlobReport report = birp::read_model_blob<S, D, K, P>(blob, model);
+  static Model model;  // large: not on the stack
+  const birp::BlobReport report = birp::read_model_blob(blob, model);
   // A refusal points into the blob (or just past its end, for a truncation).
   if (!birp::is_ok(report.status) && report.offset > blob.size()) birp::testing::violated();
 }
 
 void read_all(std::span<const std::byte> blob) {
   using namespace birp;
-  read_as<double, 2, offline::kMaxComponents, offline::kMaxFrames>(blob);
-  read_as<double, 3, offline::kMaxComponents, offline::kMaxFrames>(blob);
-  read_as<double, 3, runtime::kCuriComponents, runtime::kCuriFrames>(blob);
+  read_as<offline::OfflineModel<2>>(blob);
+  read_as<offline::OfflineModel<3>>(blob);
+  read_as<BimanualPoseModel<double, offline::kMaxComponents, offline::kMaxFrames>>(blob);
+  read_as<BimanualModel<double, 3, runtime::kCuriComponents, runtime::kCuriFrames>>(blob);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 file of the same content, so that the C++ reader and writer are checked against an independent
 implementation of the format.
 
-    make_model_blob.py OUT_DIR       writes model_v1_d3.birp/.json and model_v1_d2.birp/.json
+    make_model_blob.py OUT_DIR       writes model_v1_d3, model_v1_d2 (position models, format
+                                     1.0) and model_v2_pose (a pose model, format 2.0), each as
+                                     .birp and .json
 """
 import json
 import os
@@ -37,7 +39,13 @@ def spd(rng, n):
              for j in range(n)] for i in range(n)]
 
 
-def section(rng, d, frames, components):
+def unit_quaternion(rng):
+    q = [rng.uniform(-1, 1) for _ in range(4)]
+    norm = sum(x * x for x in q) ** 0.5
+    return [f32(x / norm) for x in q]
+
+
+def section(rng, d, frames, components, poses=False):
     priors = [rng.uniform(0.5, 1.5) for _ in range(components)]
     total = sum(priors)
     comps = []
@@ -50,19 +58,25 @@ def section(rng, d, frames, components):
                 "offset": [f32(rng.uniform(-1, 1)) for _ in range(2 * d)],
                 "slope": [f32(rng.uniform(-2, 2)) for _ in range(2 * d)],
                 "covariance": spd(rng, 2 * d),
+                **({"base": unit_quaternion(rng)} if poses else {}),
             } for _ in frames],
         })
     return {"frames": [{"kind": kind, "object": obj, "weight": f32(w)} for kind, obj, w in frames],
             "components": comps}
 
 
-def model(d, seed):
+def model(d, seed, poses=False):
+    """A position model of dimension d, or (poses) a pose model: D = 3, its arm sections over the
+    12 tangent coordinates [p; u; v; w] (a chart of dimension 6) with a base quaternion per
+    component and frame, its relative-motion section over positions."""
     rng = Lcg(seed)
     duration = 4.0
     samples = 101
+    arm = 6 if poses else d
     return {
         "dimension": d,
-        "label": f"golden d{d}",
+        "state": "poses" if poses else "positions",
+        "label": "golden pose" if poses else f"golden d{d}",
         "duration": f32(duration),
         "time_step": f32(duration / (samples - 1)),
         "phase_samples": samples,
@@ -71,17 +85,18 @@ def model(d, seed):
         "min_precision": f32(0.01),
         "max_precision": f32(1e6),
         "sections": [
-            section(rng, d, [("start", 0, 1.0), ("end", 0, 1.0), ("relative", 0, 5.0)], 2),
-            section(rng, d, [("start", 0, 1.0), ("object", 1, 1.0)], 3),
+            section(rng, arm, [("start", 0, 1.0), ("end", 0, 1.0), ("relative", 0, 5.0)], 2, poses),
+            section(rng, arm, [("start", 0, 1.0), ("object", 1, 1.0)], 3, poses),
             section(rng, d, [("relative_start", 0, 1.0), ("relative_end", 0, 1.0)], 1),
         ],
     }
 
 
 def encode(m):
-    d = m["dimension"]
+    poses = m["state"] == "poses"
     body = b""
     for role, s in enumerate(m["sections"]):
+        d = 6 if poses and role < 2 else m["dimension"]
         body += struct.pack("<BBBB", role, len(s["components"]), len(s["frames"]), 0)
         for f in s["frames"]:
             body += struct.pack("<BBHf", KINDS[f["kind"]], f["object"], 0, f["weight"])
@@ -93,10 +108,12 @@ def encode(m):
                 cov = cf["covariance"]
                 body += struct.pack(f"<{d * (2 * d + 1)}f",
                                     *[cov[r][c] for r in range(2 * d) for c in range(r, 2 * d)])
+                if "base" in cf:
+                    body += struct.pack("<4f", *cf["base"])
     total = HEADER_SIZE + len(body) + 4
     label = m["label"].encode("ascii").ljust(40, b"\0")
-    header = (MAGIC + struct.pack("<HHII", 1, 0, 0x01020304, total)
-              + struct.pack("<BBBB", d, len(m["sections"]), 4, 0)
+    header = (MAGIC + struct.pack("<HHII", 2 if poses else 1, 0, 0x01020304, total)
+              + struct.pack("<BBBB", m["dimension"], len(m["sections"]), 4, 1 if poses else 0)
               + struct.pack("<ffHH", m["duration"], m["time_step"], m["phase_samples"], 0)
               + struct.pack("<ffff", m["control_cost"], m["sigma_ctrl"], m["min_precision"],
                             m["max_precision"])
@@ -108,11 +125,11 @@ def encode(m):
 
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
-    for d, seed in ((3, 3), (2, 2)):
-        m = model(d, seed)
-        with open(os.path.join(out, f"model_v1_d{d}.birp"), "wb") as f:
+    for stem, m in (("model_v1_d3", model(3, 3)), ("model_v1_d2", model(2, 2)),
+                    ("model_v2_pose", model(3, 6, poses=True))):
+        with open(os.path.join(out, stem + ".birp"), "wb") as f:
             f.write(encode(m))
-        with open(os.path.join(out, f"model_v1_d{d}.json"), "w") as f:
+        with open(os.path.join(out, stem + ".json"), "w") as f:
             json.dump(m, f, indent=1)
             f.write("\n")
 

@@ -50,8 +50,9 @@ struct Corruption {
 constexpr std::array kCorruptions{
     Corruption{"bad magic", [](Bytes& b) { b[3] = std::byte{'X'}; }, Status::BadMagic, "magic",
                true},
-    Corruption{"major version 2", [](Bytes& b) { b[blob::kVersionMajorOffset] = std::byte{2}; },
-               Status::UnsupportedVersion, "format major version", true},
+    Corruption{"major version 3", [](Bytes& b) { b[blob::kVersionMajorOffset] = std::byte{3}; },
+               Status::UnsupportedVersion, "format major version (this reader reads 1 and 2)",
+               true},
     Corruption{"a flipped byte", [](Bytes& b) { b[kFirstConditional] ^= std::byte{1}; },
                Status::BadChecksum, "checksum", false},
     Corruption{"total size too large",

@@ -21,8 +21,8 @@ inline std::vector<std::byte> read_file_bytes(const std::string& path) {
 }
 
 // The golden D = 3 model blob of tests/golden/ (needs BIRP_GOLDEN_DIR defined by the target).
-inline std::vector<std::byte> golden_model_blob() {
-  return read_file_bytes(std::string(BIRP_GOLDEN_DIR) + "/model_v1_d3.birp");
+inline std::vector<std::byte> golden_model_blob(const char* stem = "model_v1_d3") {
+  return read_file_bytes(std::string(BIRP_GOLDEN_DIR) + "/" + stem + ".birp");
 }
 
 }  // namespace birp::testing

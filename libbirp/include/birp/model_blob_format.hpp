@@ -10,8 +10,11 @@
 namespace birp::blob {
 
 inline constexpr std::array<char, 8> kMagic{'B', 'I', 'R', 'P', 'M', 'O', 'D', 'L'};
-inline constexpr std::uint16_t kVersionMajor = 1;
+// Format 2.0 adds pose models (orientation); position models are still written as 1.0, which
+// 1.0 readers run, and read by this reader as 1.0 or 2.0.
+inline constexpr std::uint16_t kVersionMajor = 2;
 inline constexpr std::uint16_t kVersionMinor = 0;
+inline constexpr std::uint16_t kPositionVersionMajor = 1;
 inline constexpr std::uint32_t kByteOrderMark = 0x01020304U;
 inline constexpr std::uint32_t kSwappedByteOrderMark =
     0x04030201U;                              // as a big-endian writer leaves it
@@ -44,6 +47,7 @@ inline constexpr std::size_t kTotalSizeOffset = 16;
 inline constexpr std::size_t kDimensionOffset = 20;
 inline constexpr std::size_t kSectionCountOffset = 21;
 inline constexpr std::size_t kRealSizeOffset = 22;
+inline constexpr std::size_t kStateOffset = 23;  // 2.0; reserved (ignored) in 1.0
 inline constexpr std::size_t kDurationOffset = 24;
 inline constexpr std::size_t kTimeStepOffset = 28;
 inline constexpr std::size_t kPhaseSamplesOffset = 32;
@@ -61,18 +65,29 @@ inline constexpr std::size_t kChecksumSize = 4;
 
 enum class SectionRole : std::uint8_t { LeftArm = 0, RightArm = 1, RelativeMotion = 2 };
 
+// What a 2.0 blob's arm sections model: positions (as 1.0) or the hands' poses, whose states are
+// the 12 tangent coordinates [p; u; v; w] of docs/method-notes.md "Orientation" (D = 3; the
+// relative-motion section stays positions).
+enum class StateKind : std::uint8_t { Positions = 0, Poses = 1 };
+inline constexpr std::size_t kPosePositionDimension = 3;
+inline constexpr std::size_t kPoseChartDimension = 6;  // a pose section's "D": [p; u]
+inline constexpr std::size_t kQuaternionReals = 4;     // x, y, z, w (Eigen's coeffs order)
+inline constexpr double kQuaternionNormTolerance = 1e-4;
+
 // Reals per component: prior, phase mean, phase variance, then per frame the conditional's
-// offset (2D), slope (2D) and covariance upper triangle, row by row (2D (2D + 1) / 2).
-[[nodiscard]] constexpr std::size_t reals_per_frame(std::size_t d) {
-  return 2 * d + 2 * d + (2 * d) * (2 * d + 1) / 2;
+// offset (2D), slope (2D) and covariance upper triangle, row by row (2D (2D + 1) / 2), and in a
+// pose section the chart's base orientation.
+[[nodiscard]] constexpr std::size_t reals_per_frame(std::size_t d, bool with_base = false) {
+  return 2 * d + 2 * d + (2 * d) * (2 * d + 1) / 2 + (with_base ? kQuaternionReals : 0);
 }
-[[nodiscard]] constexpr std::size_t component_record_size(std::size_t d, std::size_t frames) {
-  return kRealSize * (3 + frames * reals_per_frame(d));
+[[nodiscard]] constexpr std::size_t component_record_size(std::size_t d, std::size_t frames,
+                                                          bool with_base = false) {
+  return kRealSize * (3 + frames * reals_per_frame(d, with_base));
 }
 [[nodiscard]] constexpr std::size_t section_size(std::size_t d, std::size_t components,
-                                                 std::size_t frames) {
+                                                 std::size_t frames, bool with_base = false) {
   return kSectionHeaderSize + frames * kFrameRecordSize +
-         components * component_record_size(d, frames);
+         components * component_record_size(d, frames, with_base);
 }
 
 }  // namespace birp::blob

@@ -4,6 +4,7 @@
 #include <span>
 
 #include <birp/bimanual_model.hpp>
+#include <birp/bimanual_pose_model.hpp>
 #include <birp/byte_reader.hpp>
 #include <birp/crc32.hpp>
 #include <birp/model_blob_format.hpp>
@@ -23,11 +24,34 @@ struct BlobReport {
 
 namespace detail {
 
+// How the parser fills either model: a position model's arms are phase models at its D, a pose
+// model's arms are charts at D = 6 with a base orientation per component and frame.
+template <typename Model>
+struct BlobTarget;
+
 template <typename S, int D, int K, int P>
+struct BlobTarget<BimanualModel<S, D, K, P>> {
+  static constexpr int kDimension = D;
+  static constexpr bool kPoses = false;
+  using Bases = std::array<std::array<Quaternion<S>, kSlots<P>>, kSlots<K>>;
+  static auto& chart(BimanualModel<S, D, K, P>& m, std::size_t arm) { return m.arm[arm]; }
+  static Bases* bases(BimanualModel<S, D, K, P>&, std::size_t) { return nullptr; }
+};
+
+template <typename S, int K, int P>
+struct BlobTarget<BimanualPoseModel<S, K, P>> {
+  static constexpr int kDimension = static_cast<int>(blob::kPosePositionDimension);
+  static constexpr bool kPoses = true;
+  using Bases = typename PoseModel<S, K, P>::Bases;
+  static auto& chart(BimanualPoseModel<S, K, P>& m, std::size_t arm) { return m.arm[arm].chart; }
+  static Bases* bases(BimanualPoseModel<S, K, P>& m, std::size_t arm) { return &m.arm[arm].base; }
+};
+
+template <typename S, int K, int P, typename Model>
 class BlobParser {
  public:
-  using Model = BimanualModel<S, D, K, P>;
-  static constexpr int N = 2 * D;
+  using Target = BlobTarget<Model>;
+  static constexpr int D = Target::kDimension;
 
   BlobParser(std::span<const std::byte> blob, Model& out) : blob_(blob), in_(blob), out_(out) {}
 
@@ -35,7 +59,9 @@ class BlobParser {
     if (!header()) return report_;
     for (std::size_t s = 0; s < sections_; ++s) {
       section_ = static_cast<int>(s);
-      if (!section()) return report_;
+      const bool ok = s < 2 ? section(Target::chart(out_, s), Target::bases(out_, s))
+                            : section(out_.relative, nullptr);
+      if (!ok) return report_;
     }
     section_ = -1;
     if (in_.offset() != blob_.size() - blob::kChecksumSize) {
@@ -63,8 +89,9 @@ class BlobParser {
     std::uint32_t byte_order = 0;
     std::uint32_t total = 0;
     (void)(in_.u16(major) && in_.u16(minor) && in_.u32(byte_order) && in_.u32(total));
-    if (major != blob::kVersionMajor) {
-      return fail(Status::UnsupportedVersion, blob::kVersionMajorOffset, "format major version");
+    if (major != blob::kPositionVersionMajor && major != blob::kVersionMajor) {
+      return fail(Status::UnsupportedVersion, blob::kVersionMajorOffset,
+                  "format major version (this reader reads 1 and 2)");
     }
     if (byte_order != blob::kByteOrderMark) {
       return fail(
@@ -82,8 +109,18 @@ class BlobParser {
     std::uint8_t dimension = 0;
     std::uint8_t sections = 0;
     std::uint8_t real_size = 0;
+    std::uint8_t state = 0;
     in_.seek(blob::kDimensionOffset);
-    (void)(in_.u8(dimension) && in_.u8(sections) && in_.u8(real_size));
+    (void)(in_.u8(dimension) && in_.u8(sections) && in_.u8(real_size) && in_.u8(state));
+    if (major == blob::kPositionVersionMajor) state = 0;  // reserved in 1.0
+    if (state > static_cast<std::uint8_t>(blob::StateKind::Poses)) {
+      return fail(Status::InvalidArgument, blob::kStateOffset, "state (0 positions, 1 poses)");
+    }
+    if ((state == static_cast<std::uint8_t>(blob::StateKind::Poses)) != Target::kPoses) {
+      return fail(Status::DimensionMismatch, blob::kStateOffset,
+                  Target::kPoses ? "state (a position model: this reader reads poses)"
+                                 : "state (a pose model: this reader reads positions)");
+    }
     if (dimension != D) return fail(Status::DimensionMismatch, blob::kDimensionOffset, "dimension");
     if (real_size != blob::kRealSize) {
       return fail(Status::UnsupportedVersion, blob::kRealSizeOffset, "real size");
@@ -147,7 +184,11 @@ class BlobParser {
     return true;
   }
 
-  bool section() {
+  using Bases = typename Target::Bases;
+
+  // Section section_ into `model`; an arm section of a pose model also fills `bases`.
+  template <int Ds>
+  bool section(PhaseModel<S, Ds, K, P>& model, Bases* bases) {
     const std::size_t start = in_.offset();
     std::uint8_t role = 0;
     std::uint8_t components = 0;
@@ -163,12 +204,12 @@ class BlobParser {
       return fail(Status::InvalidArgument, start + 1, "component or frame count");
     if (components > K) return fail(Status::CapacityExceeded, start + 1, "component count");
     if (frames > P) return fail(Status::CapacityExceeded, start + 2, "frame count");
-    if (start + blob::section_size(D, components, frames) > blob_.size() - blob::kChecksumSize) {
+    if (start + blob::section_size(Ds, components, frames, bases != nullptr) >
+        blob_.size() - blob::kChecksumSize) {
       return fail(Status::SizeMismatch, start, "section length");
     }
     const bool relative_model =
         role == static_cast<std::uint8_t>(blob::SectionRole::RelativeMotion);
-    auto& model = relative_model ? out_.relative : out_.arm[role];
     bool seen_relative_frame = false;
     for (std::size_t j = 0; j < frames; ++j) {
       frame_ = static_cast<int>(j);
@@ -201,7 +242,9 @@ class BlobParser {
     S prior_sum = S(0);
     for (std::size_t k = 0; k < components; ++k) {
       component_ = static_cast<int>(k);
-      if (!component(model.component[k], frames)) return false;
+      if (!component(model.component[k], frames, bases == nullptr ? nullptr : &(*bases)[k])) {
+        return false;
+      }
       prior_sum += model.component[k].prior;
     }
     component_ = -1;
@@ -212,7 +255,10 @@ class BlobParser {
     return true;
   }
 
-  bool component(PhaseComponent<S, D, P>& c, std::size_t frames) {
+  template <int Ds>
+  bool component(PhaseComponent<S, Ds, P>& c, std::size_t frames,
+                 std::array<Quaternion<S>, kSlots<P>>* base) {
+    constexpr int N = 2 * Ds;
     if (!real(in_.offset(), "prior", c.prior)) return false;
     if (c.prior < S(0)) return fail(Status::InvalidArgument, in_.offset() - 4, "prior");
     if (!within(in_.offset(), "phase mean [-1, 2]", c.phase_mean, blob::kPhaseMeanMin,
@@ -250,8 +296,26 @@ class BlobParser {
       if (!is_ok(factor.compute(conditional.covariance))) {
         return fail(Status::NotPositiveDefinite, at, "conditional covariance");
       }
+      if (base != nullptr && !base_orientation((*base)[j])) return false;
     }
     frame_ = -1;
+    return true;
+  }
+
+  // x, y, z, w of a unit quaternion (to kQuaternionNormTolerance), normalised.
+  bool base_orientation(Quaternion<S>& q) {
+    const std::size_t at = in_.offset();
+    for (std::size_t i = 0; i < blob::kQuaternionReals; ++i) {
+      if (!within(in_.offset(), "base orientation (unit quaternion)",
+                  q.coeffs()[static_cast<int>(i)], -1.0 - blob::kQuaternionNormTolerance,
+                  1.0 + blob::kQuaternionNormTolerance)) {
+        return false;
+      }
+    }
+    if (std::abs(q.norm() - S(1)) > static_cast<S>(blob::kQuaternionNormTolerance)) {
+      return fail(Status::InvalidArgument, at, "base orientation (unit quaternion)");
+    }
+    q.normalize();
     return true;
   }
 
@@ -293,13 +357,32 @@ class BlobParser {
 // magic, version, byte order, size, checksum, dimension against D, counts against the capacity
 // K and P, every real finite, every covariance positive definite, priors summing to one. On
 // failure `out` holds no usable model (its counts are zero) and the report says why and where.
+// A pose model blob (DimensionMismatch at the state byte for a position model, and the other
+// way round) is read by the overload below.
 template <typename S, int D, int K, int P>
 [[nodiscard]] BlobReport read_model_blob(std::span<const std::byte> blob,
                                          BimanualModel<S, D, K, P>& out) {
-  const BlobReport report = detail::BlobParser<S, D, K, P>(blob, out).parse();
+  const BlobReport report =
+      detail::BlobParser<S, K, P, BimanualModel<S, D, K, P>>(blob, out).parse();
   if (!is_ok(report.status)) {
     for (auto& arm : out.arm)
       arm.components = arm.frames = 0;
+    out.relative.components = out.relative.frames = 0;
+    out.has_relative_model = false;
+  }
+  return report;
+}
+
+// The same for a pose model (format 2.0 with poses): also every base orientation a unit
+// quaternion, to kQuaternionNormTolerance, stored normalised.
+template <typename S, int K, int P>
+[[nodiscard]] BlobReport read_model_blob(std::span<const std::byte> blob,
+                                         BimanualPoseModel<S, K, P>& out) {
+  const BlobReport report =
+      detail::BlobParser<S, K, P, BimanualPoseModel<S, K, P>>(blob, out).parse();
+  if (!is_ok(report.status)) {
+    for (auto& arm : out.arm)
+      arm.chart.components = arm.chart.frames = 0;
     out.relative.components = out.relative.frames = 0;
     out.has_relative_model = false;
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <birp/bimanual_model.hpp>
+#include <birp/bimanual_pose_model.hpp>
 #include <birp/crc32.hpp>
 #include <birp/model_blob_format.hpp>
 
@@ -44,8 +45,10 @@ class ByteWriter {
   std::vector<std::byte> bytes_;
 };
 
+// One section; a pose model's arm section also writes its base orientations.
 template <typename S, int D, int K, int P>
 [[nodiscard]] Status write_section(const PhaseModel<S, D, K, P>& model, blob::SectionRole role,
+                                   const typename PoseModel<S, K, P>::Bases* bases,
                                    ByteWriter& out) {
   constexpr int N = 2 * D;
   if (model.components < 1 || model.components > 255 || model.frames < 1 || model.frames > 255) {
@@ -76,22 +79,19 @@ template <typename S, int D, int K, int P>
         for (int col = r; col < N; ++col)
           out.f32(static_cast<float>(conditional.covariance(r, col)));
       }
+      if (bases != nullptr) {
+        for (int i = 0; i < 4; ++i)
+          out.f32(static_cast<float>((*bases)[k][j].coeffs()[i]));
+      }
     }
   }
   return Status::Ok;
 }
 
-}  // namespace detail
-
-// The model blob of docs/model-blob.md (every offset and size from model_blob_format.hpp), reals
-// rounded to binary32. InvalidArgument for what the format cannot hold: a label that is not
-// printable ASCII or not NUL-terminated within its 40 bytes, counts above 255, D above 255. The
-// values themselves are checked by reading the blob back (read_model_blob), which `birp fit` does
-// before writing the file.
-template <typename S, int D, int K, int P>
-[[nodiscard]] Status write_model_blob(const BimanualModel<S, D, K, P>& model,
-                                      std::vector<std::byte>& out) {
-  static_assert(D >= 1 && D <= 255, "D is one byte in the blob");
+// Header, sections and checksum of either model: `major` and `state` say which it is.
+template <typename Model>
+[[nodiscard]] Status write_blob(const Model& model, std::uint16_t major, blob::StateKind state,
+                                std::uint8_t dimension, std::vector<std::byte>& out) {
   bool label_ended = false;
   for (const char c : model.label) {
     label_ended = label_ended || c == '\0';
@@ -101,15 +101,16 @@ template <typename S, int D, int K, int P>
     }
   }
   if (!label_ended) return Status::InvalidArgument;  // the reader needs its terminator
-  detail::ByteWriter w(blob::kHeaderSize);           // reserved fields stay zero
+  ByteWriter w(blob::kHeaderSize);                   // reserved fields stay zero
   for (std::size_t i = 0; i < blob::kMagic.size(); ++i)
     w.u8_at(blob::kMagicOffset + i, static_cast<std::uint8_t>(blob::kMagic[i]));
-  w.u16_at(blob::kVersionMajorOffset, blob::kVersionMajor);
+  w.u16_at(blob::kVersionMajorOffset, major);
   w.u16_at(blob::kVersionMinorOffset, blob::kVersionMinor);
   w.u32_at(blob::kByteOrderOffset, blob::kByteOrderMark);
-  w.u8_at(blob::kDimensionOffset, static_cast<std::uint8_t>(D));
+  w.u8_at(blob::kDimensionOffset, dimension);
   w.u8_at(blob::kSectionCountOffset, model.has_relative_model ? 3 : 2);
   w.u8_at(blob::kRealSizeOffset, blob::kRealSize);
+  w.u8_at(blob::kStateOffset, static_cast<std::uint8_t>(state));
   w.f32_at(blob::kDurationOffset, static_cast<float>(model.timing.duration));
   w.f32_at(blob::kTimeStepOffset, static_cast<float>(model.timing.time_step));
   w.u16_at(blob::kPhaseSamplesOffset, model.timing.phase_samples);
@@ -121,11 +122,17 @@ template <typename S, int D, int K, int P>
     w.u8_at(blob::kLabelOffset + i, static_cast<std::uint8_t>(model.label[i]));
   for (const Arm arm : {Arm::Left, Arm::Right}) {
     const auto role = arm == Arm::Left ? blob::SectionRole::LeftArm : blob::SectionRole::RightArm;
-    if (const Status s = detail::write_section(model.of(arm), role, w); !is_ok(s)) return s;
+    Status s = Status::Ok;
+    if constexpr (requires { model.of(arm).chart; }) {
+      s = write_section(model.of(arm).chart, role, &model.of(arm).base, w);
+    } else {
+      s = write_section(model.of(arm), role, nullptr, w);
+    }
+    if (!is_ok(s)) return s;
   }
   if (model.has_relative_model) {
     if (const Status s =
-            detail::write_section(model.relative, blob::SectionRole::RelativeMotion, w);
+            write_section(model.relative, blob::SectionRole::RelativeMotion, nullptr, w);
         !is_ok(s)) {
       return s;
     }
@@ -134,6 +141,30 @@ template <typename S, int D, int K, int P>
   w.u32(crc32(w.bytes()));
   out = std::move(w.bytes());
   return Status::Ok;
+}
+
+}  // namespace detail
+
+// The model blob of docs/model-blob.md (every offset and size from model_blob_format.hpp), reals
+// rounded to binary32: format 1.0 for a position model (what 1.0 readers run). InvalidArgument
+// for what the format cannot hold: a label that is not printable ASCII or not NUL-terminated
+// within its 40 bytes, counts above 255, D above 255. The values themselves are checked by
+// reading the blob back (read_model_blob), which `birp fit` does before writing the file.
+template <typename S, int D, int K, int P>
+[[nodiscard]] Status write_model_blob(const BimanualModel<S, D, K, P>& model,
+                                      std::vector<std::byte>& out) {
+  static_assert(D >= 1 && D <= 255, "D is one byte in the blob");
+  return detail::write_blob(model, blob::kPositionVersionMajor, blob::StateKind::Positions,
+                            static_cast<std::uint8_t>(D), out);
+}
+
+// The same for a pose model: format 2.0, state "poses" (the base orientations as they are: the
+// reader checks that they are unit quaternions).
+template <typename S, int K, int P>
+[[nodiscard]] Status write_model_blob(const BimanualPoseModel<S, K, P>& model,
+                                      std::vector<std::byte>& out) {
+  return detail::write_blob(model, blob::kVersionMajor, blob::StateKind::Poses,
+                            static_cast<std::uint8_t>(blob::kPosePositionDimension), out);
 }
 
 }  // namespace birp::offline

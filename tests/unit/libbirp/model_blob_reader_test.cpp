@@ -1,3 +1,4 @@
+#include <cstring>
 #include <functional>
 #include <random>
 #include <string>
@@ -38,14 +39,29 @@ TEST(Crc32, MatchesTheStandardCheckValue) {
   EXPECT_EQ(crc32(bytes.subspan(4), crc32(bytes.first(4))), 0xCBF43926U);  // chained
 }
 
-template <typename S, int D>
-void expect_golden_read(const std::string& stem) {
-  const Bytes blob = read_file(golden(stem + ".birp"));
-  BimanualModel<S, D, 8, 4> model;
-  const BlobReport report = read_model_blob<S, D, 8, 4>(blob, model);
-  ASSERT_EQ(report.status, Status::Ok) << report.field << " at " << report.offset;
-  BimanualModel<S, D, 8, 4> expected;
-  testing::model_from_json(testing::load_json(golden(stem + ".json")), expected);
+template <typename S, int D, int K, int P>
+void expect_same_section(const PhaseModel<S, D, K, P>& got, const PhaseModel<S, D, K, P>& want) {
+  ASSERT_EQ(got.components, want.components);
+  ASSERT_EQ(got.frames, want.frames);
+  for (std::size_t j = 0; j < got.frames; ++j) {
+    EXPECT_EQ(got.frame[j].kind, want.frame[j].kind);
+    EXPECT_EQ(got.frame[j].object, want.frame[j].object);
+    EXPECT_EQ(got.frame[j].weight, want.frame[j].weight);
+  }
+  for (std::size_t k = 0; k < got.components; ++k) {
+    EXPECT_EQ(got.component[k].prior, want.component[k].prior);
+    EXPECT_EQ(got.component[k].phase_mean, want.component[k].phase_mean);
+    EXPECT_EQ(got.component[k].phase_variance, want.component[k].phase_variance);
+    for (std::size_t j = 0; j < got.frames; ++j) {
+      EXPECT_EQ(got.component[k].in_frame[j].offset, want.component[k].in_frame[j].offset);
+      EXPECT_EQ(got.component[k].in_frame[j].slope, want.component[k].in_frame[j].slope);
+      EXPECT_EQ(got.component[k].in_frame[j].covariance, want.component[k].in_frame[j].covariance);
+    }
+  }
+}
+
+template <typename Model>
+void expect_same_header(const Model& model, const Model& expected) {
   EXPECT_EQ(model.timing.duration, expected.timing.duration);
   EXPECT_EQ(model.timing.time_step, expected.timing.time_step);
   EXPECT_EQ(model.timing.phase_samples, expected.timing.phase_samples);
@@ -54,30 +70,21 @@ void expect_golden_read(const std::string& stem) {
   EXPECT_EQ(model.tracking.min_precision, expected.tracking.min_precision);
   EXPECT_EQ(model.tracking.max_precision, expected.tracking.max_precision);
   EXPECT_EQ(model.label, expected.label);
+}
+
+template <typename S, int D>
+void expect_golden_read(const std::string& stem) {
+  const Bytes blob = read_file(golden(stem + ".birp"));
+  BimanualModel<S, D, 8, 4> model;
+  const BlobReport report = read_model_blob<S, D, 8, 4>(blob, model);
+  ASSERT_EQ(report.status, Status::Ok) << report.field << " at " << report.offset;
+  BimanualModel<S, D, 8, 4> expected;
+  testing::model_from_json(testing::load_json(golden(stem + ".json")), expected);
+  expect_same_header(model, expected);
   ASSERT_EQ(model.has_relative_model, expected.has_relative_model);
-  const auto sections = {std::pair{&model.arm[0], &expected.arm[0]},
-                         std::pair{&model.arm[1], &expected.arm[1]},
-                         std::pair{&model.relative, &expected.relative}};
-  for (const auto& [got, want] : sections) {
-    ASSERT_EQ(got->components, want->components);
-    ASSERT_EQ(got->frames, want->frames);
-    for (std::size_t j = 0; j < got->frames; ++j) {
-      EXPECT_EQ(got->frame[j].kind, want->frame[j].kind);
-      EXPECT_EQ(got->frame[j].object, want->frame[j].object);
-      EXPECT_EQ(got->frame[j].weight, want->frame[j].weight);
-    }
-    for (std::size_t k = 0; k < got->components; ++k) {
-      EXPECT_EQ(got->component[k].prior, want->component[k].prior);
-      EXPECT_EQ(got->component[k].phase_mean, want->component[k].phase_mean);
-      EXPECT_EQ(got->component[k].phase_variance, want->component[k].phase_variance);
-      for (std::size_t j = 0; j < got->frames; ++j) {
-        EXPECT_EQ(got->component[k].in_frame[j].offset, want->component[k].in_frame[j].offset);
-        EXPECT_EQ(got->component[k].in_frame[j].slope, want->component[k].in_frame[j].slope);
-        EXPECT_EQ(got->component[k].in_frame[j].covariance,
-                  want->component[k].in_frame[j].covariance);
-      }
-    }
-  }
+  expect_same_section(model.arm[0], expected.arm[0]);
+  expect_same_section(model.arm[1], expected.arm[1]);
+  expect_same_section(model.relative, expected.relative);
 }
 
 // The golden blobs were written by tests/golden/make_model_blob.py from docs/model-blob.md
@@ -111,8 +118,20 @@ TEST(ModelBlobReader, RefusesEveryFieldClassWithItsReason) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<Corruption> corruptions{
       {"magic", [](Bytes& b) { b[3] = std::byte{'X'}; }, Status::BadMagic, "magic"},
-      {"major version", [](Bytes& b) { b[blob::kVersionMajorOffset] = std::byte{2}; },
-       Status::UnsupportedVersion, "format major version"},
+      {"major version", [](Bytes& b) { b[blob::kVersionMajorOffset] = std::byte{3}; },
+       Status::UnsupportedVersion, "format major version (this reader reads 1 and 2)"},
+      {"state",
+       [](Bytes& b) {
+         b[blob::kVersionMajorOffset] = std::byte{2};
+         b[blob::kStateOffset] = std::byte{7};
+       },
+       Status::InvalidArgument, "state (0 positions, 1 poses)"},
+      {"state says poses",
+       [](Bytes& b) {
+         b[blob::kVersionMajorOffset] = std::byte{2};
+         b[blob::kStateOffset] = std::byte{1};
+       },
+       Status::DimensionMismatch, "state (a pose model: this reader reads positions)"},
       {"byte order swapped",
        [](Bytes& b) { put_u32(b, blob::kByteOrderOffset, blob::kSwappedByteOrderMark); },
        Status::WrongByteOrder, "byte-order mark"},
@@ -224,6 +243,124 @@ TEST(ModelBlobReader, RefusesEveryFieldClassWithItsReason) {
     EXPECT_EQ(report.status, c.expected) << "field " << report.field << " at " << report.offset;
     EXPECT_STREQ(report.field, c.field);
     EXPECT_EQ(model.arm[0].components + model.arm[1].components + model.relative.components, 0U);
+  }
+}
+
+// A 1.0 position blob is a 2.0 one with state 0; byte 23 was reserved in 1.0 and stays ignored.
+TEST(ModelBlobReader, ReadsPositionModelsAsOneOrTwo) {
+  const Bytes one = read_file(golden("model_v1_d3.birp"));
+  Bytes reserved_set = one;
+  reserved_set[blob::kStateOffset] = std::byte{0x5A};
+  fix_checksum(reserved_set);
+  Bytes two = one;
+  two[blob::kVersionMajorOffset] = std::byte{2};
+  fix_checksum(two);
+  for (const Bytes* blob : std::array<const Bytes*, 3>{&one, &reserved_set, &two}) {
+    Model3 model;
+    EXPECT_EQ((read_model_blob<double, 3, 8, 4>(*blob, model).status), Status::Ok);
+    EXPECT_EQ(model.arm[1].components, 3U);
+  }
+}
+
+using PoseModel3 = BimanualPoseModel<double, 8, 4>;
+
+// The golden pose blob, as make_model_blob.py recorded it: the charts' content exactly, the base
+// orientations to the rounding of their normalisation.
+template <typename S>
+void expect_golden_pose_read() {
+  const Bytes blob = read_file(golden("model_v2_pose.birp"));
+  BimanualPoseModel<S, 8, 4> model;
+  const BlobReport report = read_model_blob(blob, model);
+  ASSERT_EQ(report.status, Status::Ok) << report.field << " at " << report.offset;
+  BimanualPoseModel<S, 8, 4> expected;
+  testing::model_from_json(testing::load_json(golden("model_v2_pose.json")), expected);
+  expect_same_header(model, expected);
+  ASSERT_TRUE(model.has_relative_model);
+  for (std::size_t h = 0; h < 2; ++h) {
+    expect_same_section(model.arm[h].chart, expected.arm[h].chart);
+    for (std::size_t k = 0; k < model.arm[h].chart.components; ++k) {
+      for (std::size_t j = 0; j < model.arm[h].chart.frames; ++j) {
+        EXPECT_TRUE(model.arm[h].base[k][j].coeffs().isApprox(expected.arm[h].base[k][j].coeffs(),
+                                                              S(1e-6)));
+      }
+    }
+  }
+  expect_same_section(model.relative, expected.relative);
+}
+
+TEST(ModelBlobReader, ReadsTheGoldenPoseBlob) {
+  expect_golden_pose_read<double>();
+  expect_golden_pose_read<float>();
+}
+
+// Each reader refuses the other kind at the state byte, saying which it is.
+TEST(ModelBlobReader, TellsPoseAndPositionModelsApart) {
+  const Bytes pose = read_file(golden("model_v2_pose.birp"));
+  Model3 positions;
+  const BlobReport as_positions = read_model_blob<double, 3, 8, 4>(pose, positions);
+  EXPECT_EQ(as_positions.status, Status::DimensionMismatch);
+  EXPECT_EQ(as_positions.offset, blob::kStateOffset);
+  EXPECT_STREQ(as_positions.field, "state (a pose model: this reader reads positions)");
+  PoseModel3 poses;
+  const BlobReport as_poses = read_model_blob(read_file(golden("model_v1_d3.birp")), poses);
+  EXPECT_EQ(as_poses.status, Status::DimensionMismatch);
+  EXPECT_STREQ(as_poses.field, "state (a position model: this reader reads poses)");
+  EXPECT_EQ(poses.arm[0].chart.components, 0U);
+}
+
+// The base orientation of component 0, frame 0 of the left arm's section in the golden pose blob.
+constexpr std::size_t kPoseBase0 = blob::kHeaderSize + blob::kSectionHeaderSize +
+                                   3 * blob::kFrameRecordSize + 12 +
+                                   blob::kRealSize * blob::reals_per_frame(6);
+
+TEST(ModelBlobReader, RefusesBadBaseOrientations) {
+  const Bytes golden_blob = read_file(golden("model_v2_pose.birp"));
+  const struct {
+    const char* name;
+    float scale;
+    Status expected;
+    const char* field;
+  } cases[] = {{"not unit", 1.01F, Status::InvalidArgument, "base orientation (unit quaternion)"},
+               {"zero", 0.0F, Status::InvalidArgument, "base orientation (unit quaternion)"},
+               {"NaN", std::numeric_limits<float>::quiet_NaN(), Status::NonFinite,
+                "base orientation (unit quaternion)"}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    Bytes blob = golden_blob;
+    for (std::size_t i = 0; i < 4; ++i) {
+      float v = 0.0F;
+      std::memcpy(&v, &blob[kPoseBase0 + 4 * i], 4);
+      put_f32(blob, kPoseBase0 + 4 * i, v * c.scale);
+    }
+    fix_checksum(blob);
+    PoseModel3 model;
+    const BlobReport report = read_model_blob(blob, model);
+    EXPECT_EQ(report.status, c.expected);
+    EXPECT_STREQ(report.field, c.field);
+    EXPECT_GE(report.offset, kPoseBase0);
+    EXPECT_LT(report.offset, kPoseBase0 + 16);
+    EXPECT_EQ(model.arm[0].chart.components + model.arm[1].chart.components, 0U);
+  }
+  // The sign is free (q and -q are one orientation), and a slightly unnormalised one is
+  // normalised.
+  Bytes flipped = golden_blob;
+  for (std::size_t i = 0; i < 4; ++i) {
+    float v = 0.0F;
+    std::memcpy(&v, &flipped[kPoseBase0 + 4 * i], 4);
+    put_f32(flipped, kPoseBase0 + 4 * i, -v * 1.00005F);
+  }
+  fix_checksum(flipped);
+  PoseModel3 model;
+  ASSERT_EQ(read_model_blob(flipped, model).status, Status::Ok);
+  EXPECT_NEAR(model.arm[0].base[0][0].norm(), 1.0, 1e-12);
+}
+
+TEST(ModelBlobReader, RefusesEveryTruncatedPoseBlob) {
+  const Bytes golden_blob = read_file(golden("model_v2_pose.birp"));
+  PoseModel3 model;
+  for (std::size_t n = 0; n < golden_blob.size(); ++n) {
+    const Bytes cut(golden_blob.begin(), golden_blob.begin() + static_cast<std::ptrdiff_t>(n));
+    EXPECT_NE(read_model_blob(cut, model).status, Status::Ok) << n;
   }
 }
 

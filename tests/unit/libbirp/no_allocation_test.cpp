@@ -277,5 +277,15 @@ TYPED_TEST(NoAllocation, BlobReadingBindingAndReferences) {
   EXPECT_TRUE(mean.allFinite());
 }
 
+TYPED_TEST(NoAllocation, PoseBlobReading) {
+  using S = TypeParam;
+  const std::vector<std::byte> blob = testing::golden_model_blob("model_v2_pose");
+  auto model = std::make_unique<BimanualPoseModel<S, 8, 4>>();
+  const AllocationScope scope;
+  EXPECT_EQ(read_model_blob(blob, *model).status, Status::Ok);
+  EXPECT_EQ(scope.allocations(), 0U);
+  EXPECT_EQ(model->arm[1].chart.components, 3U);
+}
+
 }  // namespace
 }  // namespace birp

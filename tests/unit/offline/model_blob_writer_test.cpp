@@ -16,9 +16,9 @@ std::string golden(const std::string& name) {
   return std::string(BIRP_GOLDEN_DIR) + "/" + name;
 }
 
-template <int D>
+template <typename Model>
 void expect_golden_bytes(const std::string& stem) {
-  BimanualModel<double, D, 8, 4> model;
+  Model model;
   testing::model_from_json(testing::load_json(golden(stem + ".json")), model);
   std::vector<std::byte> blob;
   ASSERT_EQ(write_model_blob(model, blob), Status::Ok);
@@ -32,8 +32,9 @@ void expect_golden_bytes(const std::string& stem) {
 
 // The golden files are written by tests/golden/make_model_blob.py from the format document alone.
 TEST(ModelBlobWriter, ReproducesTheGoldenBlobsByteForByte) {
-  expect_golden_bytes<3>("model_v1_d3");
-  expect_golden_bytes<2>("model_v1_d2");
+  expect_golden_bytes<BimanualModel<double, 3, 8, 4>>("model_v1_d3");
+  expect_golden_bytes<BimanualModel<double, 2, 8, 4>>("model_v1_d2");
+  expect_golden_bytes<BimanualPoseModel<double, 8, 4>>("model_v2_pose");
 }
 
 TEST(ModelBlobWriter, FittedModelsPassTheRuntimeValidatorUnchangedButForRounding) {
