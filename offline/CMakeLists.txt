@@ -27,6 +27,7 @@ add_library(birp_offline STATIC
   src/phase_samples.cpp
   src/pose_fitting.cpp
   src/pose_motion.cpp
+  src/pose_task_motion.cpp
   src/robot_mapping.cpp
   src/run_review.cpp
   src/sigma_sweep.cpp

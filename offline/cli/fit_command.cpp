@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <offline/demonstration_file.hpp>
 #include <offline/fit_settings.hpp>
 #include <offline/fitted_model.hpp>
@@ -16,32 +17,54 @@ namespace birp::cli {
 
 namespace {
 
-template <int D>
-void fit_and_stage(const offline::DemonstrationSet& set, const offline::FrameLayout& layout,
-                   const offline::FitOptions& options, const std::string& output,
+// Fits with `fit` (a fit_validated_* call) under a progress line, reports each model's EM and
+// stages the blob.
+template <typename Model, typename Fit>
+void fit_and_stage(const Fit& fit, const offline::FitOptions& options, const std::string& output,
                    offline::OutputSet& outputs) {
   Progress progress;
-  offline::FitOptions fit = options;
-  fit.progress = [&](const char* model, int iteration, double ll) {
+  offline::FitOptions with_progress = options;
+  with_progress.progress = [&](const char* model, int iteration, double ll) {
     std::array<char, 96> line{};
     std::snprintf(line.data(), line.size(), "  %-8s EM iteration %4d  log-likelihood %.6g", model,
                   iteration, ll);
     progress.update(line.data());
   };
-  offline::FittedModel<D> fitted;
-  if (const Status s = offline::fit_validated_model<D>(set, layout, fit, fitted); !is_ok(s)) {
-    throw std::runtime_error(offline::describe_fit_failure(s, fitted.validation));
+  auto fitted = std::make_unique<offline::Fitted<Model>>();  // large: not on the stack
+  if (const Status s = fit(with_progress, *fitted); !is_ok(s)) {
+    throw std::runtime_error(offline::describe_fit_failure(s, fitted->validation));
   }
   const char* names[] = {"left", "right", "relative"};
-  for (std::size_t role = 0; role < (fitted.model.has_relative_model ? 3U : 2U); ++role) {
-    const offline::EmReport& em = fitted.report.em[role];
+  for (std::size_t role = 0; role < (fitted->model.has_relative_model ? 3U : 2U); ++role) {
+    const offline::EmReport& em = fitted->report.em[role];
     std::array<char, 160> line{};
     std::snprintf(line.data(), line.size(), "  %-8s %s after %d EM iterations, log-likelihood %.6g",
                   names[role], em.converged ? "converged" : "NOT converged (iteration cap)",
                   em.iterations(), em.log_likelihood.back());
     progress.done(line.data());
   }
-  outputs.stage_bytes(output, fitted.blob);
+  outputs.stage_bytes(output, fitted->blob);
+}
+
+void check_orientation_setting(const std::string& setting) {
+  if (setting != "auto" && setting != "on" && setting != "off") {
+    throw UsageError("--orientation: '" + setting + "' (auto, on or off)");
+  }
+}
+
+// Whether to learn the hands' orientations: --orientation on, off, or auto (on when the
+// demonstrations are 3-D and carry quaternions).
+// `setting` was checked by check_orientation_setting.
+bool learns_orientation(const std::string& setting, const offline::DemonstrationSet& set) {
+  const bool available = set.dimension == 3 && set.has_orientation;
+  if (setting == "auto") return available;
+  if (setting == "off") return false;
+  if (!available) {
+    throw std::runtime_error(
+        "--orientation on: the demonstrations carry no hand orientations (3-D with quaternions "
+        "needed)");
+  }
+  return true;
 }
 
 // The EM and tracking settings, checked before any file is read.
@@ -105,6 +128,8 @@ int fit_command(std::span<char* const> arguments) {
       "birp fit DEMOS -o MODEL.birp [--coordination none|repr|ctrl|all] [options]",
       "Fits one TP-GMM per arm (and, for ctrl and all, one of the relative motion\n"
       "x_left - x_right) by EM in the log domain, and writes the model blob\n"
+      "(with orientation, a pose model: each hand's position and orientation, EM on the\n"
+      "manifold; the relative-motion model stays positional)\n"
       "(docs/model-blob.md) and a task file of the demonstrations' mean task beside it\n"
       "(MODEL.task.json, the template for birp generate --task). Frames: start, end,\n"
       "relative, OBJECT or OBJECT@end (an object at the demonstrations' end); relative-motion\n"
@@ -134,6 +159,10 @@ int fit_command(std::span<char* const> arguments) {
         text(defaults.tracking.min_precision)},
        {"--max-precision", "Q", "ceiling of the tracking precision's eigenvalues",
         text(defaults.tracking.max_precision)},
+       {"--orientation", "WHEN",
+        "learn the hands' orientations: on, auto (when the demonstrations carry them) or off "
+        "(birp-runtime runs position models only)",
+        "off"},
        {"--label", "TEXT", "label stored in the blob (printable ASCII, < 40 characters)"},
        {"--task-out", "FILE", "where to write the mean task (default MODEL.task.json)"}},
       1, 1);
@@ -147,19 +176,41 @@ int fit_command(std::span<char* const> arguments) {
   const offline::Coordination coordination =
       offline::parse_coordination(args.value("--coordination"));
   const offline::FitOptions options = fit_options(args, coordination);
+  check_orientation_setting(args.value("--orientation"));
   const offline::DemonstrationSet set = offline::read_demonstrations(args.positionals()[0]);
   const std::string frames = args.value("--frames");
   const offline::FrameLayout layout = offline::make_frame_layout(
       args.given("--left-frames") ? args.value("--left-frames") : frames,
       args.given("--right-frames") ? args.value("--right-frames") : frames,
       args.value("--relative-frames"), coordination, args.number("--sigma-repr"), set);
+  const bool orientation = learns_orientation(args.value("--orientation"), set);
   report_fit_plan(set, layout, options);
+  std::cerr << "  orientation: "
+            << (orientation
+                    ? "learned (a pose model)"
+                    : (set.has_orientation && set.dimension == 3 ? "not learned (--orientation off)"
+                                                                 : "none in the demonstrations"))
+            << "\n";
   // The model and its task file appear together or not at all.
   offline::OutputSet outputs;
-  if (set.dimension == 2) {
-    fit_and_stage<2>(set, layout, options, output, outputs);
+  if (orientation) {
+    fit_and_stage<offline::OfflineBimanualPoseModel>(
+        [&](const offline::FitOptions& o, offline::FittedPoseModel& f) {
+          return offline::fit_validated_pose_model(set, layout, o, f);
+        },
+        options, output, outputs);
+  } else if (set.dimension == 2) {
+    fit_and_stage<offline::OfflineModel<2>>(
+        [&](const offline::FitOptions& o, offline::FittedModel<2>& f) {
+          return offline::fit_validated_model<2>(set, layout, o, f);
+        },
+        options, output, outputs);
   } else {
-    fit_and_stage<3>(set, layout, options, output, outputs);
+    fit_and_stage<offline::OfflineModel<3>>(
+        [&](const offline::FitOptions& o, offline::FittedModel<3>& f) {
+          return offline::fit_validated_model<3>(set, layout, o, f);
+        },
+        options, output, outputs);
   }
   offline::stage_task(offline::mean_task(set, layout.objects), task_out, outputs);
   outputs.commit();

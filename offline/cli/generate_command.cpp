@@ -1,9 +1,11 @@
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <offline/demonstration_file.hpp>
 #include <offline/model_file.hpp>
 #include <offline/motion_generation.hpp>
 #include <offline/motion_metrics.hpp>
+#include <offline/pose_task_motion.hpp>
 #include <offline/task_motion.hpp>
 #include <offline/text_fields.hpp>
 #include <offline/trajectory_file.hpp>
@@ -22,14 +24,20 @@ Arm parse_arm(const std::string& name, const std::string& option) {
   throw UsageError(option + ": '" + name + "' (left or right)");
 }
 
-template <int D>
-int generate(const Arguments& args, const offline::ModelFile& file, const std::string& source) {
-  const offline::OfflineModel<D> model = offline::load_model<D>(file, source);
+// The task of --task, or (not for a pose model, which needs the hands' orientations) of the
+// starts and ends alone; the given starts and ends override it.
+offline::Task read_task(const Arguments& args, int dimension, bool poses) {
   offline::Task task;
   if (args.given("--task")) {
     task = offline::read_task(args.value("--task"));
+    if (poses && !task.has_hand_orientation) {
+      throw std::runtime_error(args.value("--task") +
+                               ": no start_orientation and end_orientation: a pose model needs "
+                               "the hands' orientations (the task file birp fit wrote has them)");
+    }
   } else {
-    task.dimension = D;
+    if (poses) throw UsageError("a pose model needs --task (the hands' orientations)");
+    task.dimension = dimension;
     for (const char* option : {"--start-left", "--start-right", "--end-left", "--end-right"}) {
       if (!args.given(option)) throw UsageError("give --task FILE, or all of the starts and ends");
     }
@@ -41,25 +49,75 @@ int generate(const Arguments& args, const offline::ModelFile& file, const std::s
       const char* option = options[which][h];
       if (!args.given(option)) continue;
       const std::vector<double> v =
-          offline::parse_numbers(args.value(option), static_cast<std::size_t>(D), option);
-      (which == 0 ? task.start : task.end)[h] = Eigen::Map<const Eigen::VectorXd>(v.data(), D);
+          offline::parse_numbers(args.value(option), static_cast<std::size_t>(dimension), option);
+      (which == 0 ? task.start : task.end)[h] =
+          Eigen::Map<const Eigen::VectorXd>(v.data(), dimension);
     }
   }
+  return task;
+}
+
+offline::GenerationOptions generation_options(const Arguments& args,
+                                              offline::GenerationMode model_default) {
   offline::GenerationOptions generation;
-  generation.mode = args.given("--mode") ? offline::parse_generation_mode(args.value("--mode"))
-                                         : offline::default_mode(model);
+  generation.mode =
+      args.given("--mode") ? offline::parse_generation_mode(args.value("--mode")) : model_default;
   generation.leader = parse_arm(args.value("--leader"), "--leader");
   generation.tolerance = args.number("--tolerance");
   generation.max_iterations = args.integer("--max-iterations");
   generation.acceleration = args.integer("--acceleration");
-  offline::Trajectory leader;
-  if (args.given("--leader-trajectory")) {
-    if (generation.mode != offline::GenerationMode::LeaderFollower) {
-      throw UsageError("--leader-trajectory needs --mode leader-follower");
-    }
-    leader =
-        offline::read_leader_trajectory(args.value("--leader-trajectory"), generation.leader, D);
+  return generation;
+}
+
+// The generated motion (and --leader-csv's arm of it) written together or not at all.
+void stage_and_commit(const Arguments& args, const offline::DemonstrationSet& generated,
+                      Arm leader) {
+  const offline::Demonstration& motion = generated.demos.front();
+  const Eigen::Index last = motion.arm[0].position.cols() - 1;
+  std::cerr << "final gap between the hands "
+            << (motion.arm[0].position.col(last) - motion.arm[1].position.col(last)).norm() << "\n";
+  offline::OutputSet outputs;
+  offline::stage_demonstrations(generated, args.value("--output"), outputs);
+  if (args.given("--leader-csv")) {
+    const Arm arm = args.given("--leader-csv-arm")
+                        ? parse_arm(args.value("--leader-csv-arm"), "--leader-csv-arm")
+                        : leader;
+    const offline::Trajectory trajectory{motion.time, motion.arm[index(arm)].position,
+                                         motion.arm[index(arm)].orientation};
+    offline::stage_leader_csv(trajectory, args.value("--leader-csv"), outputs);
   }
+  outputs.commit();
+}
+
+// --leader-trajectory's motion, when given (leader-follower mode only).
+bool read_leader(const Arguments& args, const offline::GenerationOptions& generation, int dimension,
+                 offline::Trajectory& out) {
+  if (!args.given("--leader-trajectory")) return false;
+  if (generation.mode != offline::GenerationMode::LeaderFollower) {
+    throw UsageError("--leader-trajectory needs --mode leader-follower");
+  }
+  out = offline::read_leader_trajectory(args.value("--leader-trajectory"), generation.leader,
+                                        dimension);
+  return true;
+}
+
+void report_iterations(offline::GenerationMode mode, int iterations, double residual,
+                       bool converged) {
+  if (mode == offline::GenerationMode::Synergistic || mode == offline::GenerationMode::All) {
+    std::cerr << ", " << iterations << " iterations, residual " << offline::format_number(residual)
+              << (converged ? " (converged)" : " (NOT converged: iteration cap)");
+  }
+  std::cerr << "\n";
+}
+
+template <int D>
+int generate(const Arguments& args, const offline::ModelFile& file, const std::string& source) {
+  const offline::OfflineModel<D> model = offline::load_model<D>(file, source);
+  offline::Task task = read_task(args, D, false);
+  const offline::GenerationOptions generation =
+      generation_options(args, offline::default_mode(model));
+  offline::Trajectory leader;
+  read_leader(args, generation, D, leader);
   offline::GeneratedMotion<D> motion;
   if (const Status s = offline::generate_task_motion<D>(
           model, task, generation, args.given("--leader-trajectory") ? &leader : nullptr, motion);
@@ -68,33 +126,50 @@ int generate(const Arguments& args, const offline::ModelFile& file, const std::s
   }
   std::cerr << "mode " << offline::to_string(generation.mode) << ": " << motion.states[0].size()
             << " steps of " << motion.time_step << " s";
-  if (generation.mode == offline::GenerationMode::Synergistic ||
-      generation.mode == offline::GenerationMode::All) {
-    std::cerr << ", " << motion.iterations << " iterations, residual "
-              << offline::format_number(motion.residual)
-              << (motion.converged ? " (converged)" : " (NOT converged: iteration cap)");
-  }
-  std::cerr << "\n";
+  report_iterations(generation.mode, motion.iterations, motion.residual, motion.converged);
   const std::array<Eigen::MatrixXd, 2> generated{offline::positions(motion, Arm::Left),
                                                  offline::positions(motion, Arm::Right)};
-  const Eigen::Index last = generated[0].cols() - 1;
-  std::cerr << "final gap between the hands "
-            << (generated[0].col(last) - generated[1].col(last)).norm() << "\n";
-  // The motion and its leader file appear together or not at all.
-  offline::OutputSet outputs;
-  offline::stage_demonstrations(offline::as_demonstrations(generated, motion.time_step),
-                                args.value("--output"), outputs);
-  if (args.given("--leader-csv")) {
-    const Arm arm = args.given("--leader-csv-arm")
-                        ? parse_arm(args.value("--leader-csv-arm"), "--leader-csv-arm")
-                        : generation.leader;
-    offline::Trajectory trajectory;
-    trajectory.position = generated[index(arm)];
-    for (Eigen::Index t = 0; t <= last; ++t)
-      trajectory.time.push_back(static_cast<double>(t) * motion.time_step);
-    offline::stage_leader_csv(trajectory, args.value("--leader-csv"), outputs);
+  stage_and_commit(args, offline::as_demonstrations(generated, motion.time_step),
+                   generation.leader);
+  return motion.converged ? 0 : 3;
+}
+
+// A pose model's motions (offline/pose_task_motion.hpp): the hands' poses, written with their
+// orientations.
+int generate_poses(const Arguments& args, const offline::ModelFile& file,
+                   const std::string& source) {
+  auto model = std::make_unique<offline::OfflineBimanualPoseModel>();  // large: not on the stack
+  offline::load_model(file, source, *model);
+  offline::Task task = read_task(args, 3, true);
+  const offline::GenerationOptions generation =
+      generation_options(args, offline::default_mode(*model));
+  offline::Trajectory leader;
+  if (read_leader(args, generation, 3, leader)) {
+    if (leader.orientation.empty()) {
+      throw std::runtime_error(args.value("--leader-trajectory") +
+                               ": no orientations, and a pose model's leader needs them");
+    }
+    task.start[index(generation.leader)] = leader.position.col(0);
+    task.start_orientation[index(generation.leader)] = leader.orientation.front();
   }
-  outputs.commit();
+  offline::GeneratedPoseMotion motion;
+  if (const Status s = offline::generate_pose_motion(
+          *model, task, generation, args.given("--leader-trajectory") ? &leader : nullptr, motion);
+      !is_ok(s)) {
+    std::string text = offline::describe_generation_failure(generation.mode, s);
+    if (generation.mode == offline::GenerationMode::Coordinated ||
+        generation.mode == offline::GenerationMode::All) {
+      text +=
+          "; coordination in control (coordinated, all) is positional: fit with "
+          "--orientation off for it";
+    }
+    throw std::runtime_error(text);
+  }
+  std::cerr << "mode " << offline::to_string(generation.mode)
+            << ", with orientation: " << motion.states[0].size() << " steps of " << motion.time_step
+            << " s";
+  report_iterations(generation.mode, motion.iterations, motion.residual, motion.converged);
+  stage_and_commit(args, offline::as_demonstrations(motion), generation.leader);
   return motion.converged ? 0 : 3;
 }
 
@@ -110,7 +185,10 @@ int generate_command(std::span<char* const> arguments) {
       "motion is --leader-trajectory, or generated from its fixed frames), synergistic\n"
       "(iterated to --tolerance), coordinated, all; the default follows the model. Writes\n"
       "the canonical format; --leader-csv also writes one arm as birp-leader's CSV\n"
-      "(time,x,y,z,qx,qy,qz,qw). Exit status 3 when the iteration cap stopped it.",
+      "(time,x,y,z,qx,qy,qz,qw). A pose model (birp fit --orientation) generates the hands'\n"
+      "orientations too: it needs --task with the hands' orientations, its leader trajectory\n"
+      "needs orientations, and its modes are independent, leader-follower and synergistic.\n"
+      "Exit status 3 when the iteration cap stopped it.",
       {{"--task", "FILE", "task parameters (JSON, docs/demonstrations.md)"},
        {"--start-left", "X,Y[,Z]", "the left hand's start"},
        {"--start-right", "X,Y[,Z]", "the right hand's start"},
@@ -138,6 +216,7 @@ int generate_command(std::span<char* const> arguments) {
   inputs.push_back({"MODEL", source});
   require_distinct_outputs(inputs, given_paths(args, {"--output", "--leader-csv"}));
   const offline::ModelFile file = offline::read_model_file(source);
+  if (file.poses) return generate_poses(args, file, source);
   return file.dimension == 2 ? generate<2>(args, file, source) : generate<3>(args, file, source);
 }
 

@@ -20,6 +20,15 @@ ModelFile parse_model_file(std::vector<std::byte> bytes, const std::string& sour
                       source + ": " + to_string(Status::BadMagic));
   }
   file.dimension = std::to_integer<int>(b[blob::kDimensionOffset]);
+  if (b.size() > blob::kStateOffset) {
+    file.major = std::to_integer<int>(b[blob::kVersionMajorOffset]) |
+                 std::to_integer<int>(b[blob::kVersionMajorOffset + 1]) << 8;
+    file.minor = std::to_integer<int>(b[blob::kVersionMinorOffset]) |
+                 std::to_integer<int>(b[blob::kVersionMinorOffset + 1]) << 8;
+    file.poses =
+        file.major == blob::kVersionMajor &&
+        b[blob::kStateOffset] == std::byte{static_cast<std::uint8_t>(blob::StateKind::Poses)};
+  }
   if (file.dimension != 2 && file.dimension != 3) {
     throw InvalidBlob({Status::DimensionMismatch, blob::kDimensionOffset, "dimension"},
                       source + ": position dimension " + std::to_string(file.dimension) +

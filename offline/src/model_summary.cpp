@@ -12,8 +12,12 @@ namespace birp::offline {
 
 namespace {
 
+// A section's frames and components: positions (and in a pose model's arm section the
+// orientation, x y z w, with its per-axis standard deviation in degrees) at each component's
+// phase mean.
 template <int D>
-nlohmann::json section(const OfflinePhaseModel<D>& m, bool components) {
+nlohmann::json section(const OfflinePhaseModel<D>& m, const OfflinePoseModel::Bases* bases,
+                       bool components) {
   nlohmann::json frames = nlohmann::json::array();
   for (std::size_t j = 0; j < m.frames; ++j)
     frames.push_back(describe(m.frame[j], {}));
@@ -24,10 +28,15 @@ nlohmann::json section(const OfflinePhaseModel<D>& m, bool components) {
     const auto& c = m.component[k];
     nlohmann::json in_frames = nlohmann::json::array();
     for (std::size_t j = 0; j < m.frames; ++j) {
-      const auto& conditional = c.in_frame[j];
-      in_frames.push_back(
-          {{"position", json_array(conditional.mean_at(c.phase_mean).template head<D>())},
-           {"std", json_array(conditional.covariance.diagonal().template head<D>().cwiseSqrt())}});
+      const ComponentSummary summary =
+          summarize<D>(c.in_frame[j], c.phase_mean, bases == nullptr ? nullptr : &(*bases)[k][j]);
+      nlohmann::json entry{{"position", json_array(summary.position)},
+                           {"std", json_array(summary.position_std)}};
+      if (bases != nullptr) {
+        entry["orientation"] = json_array(summary.orientation.coeffs());
+        entry["orientation_std_deg"] = json_array(summary.orientation_std_deg);
+      }
+      in_frames.push_back(entry);
     }
     list.push_back({{"prior", c.prior},
                     {"phase_mean", c.phase_mean},
@@ -40,33 +49,39 @@ nlohmann::json section(const OfflinePhaseModel<D>& m, bool components) {
 
 }  // namespace
 
-template <int D>
-std::string model_summary_json(const ModelFile& file, const OfflineModel<D>& model,
-                               bool components) {
+template <typename Model>
+std::string model_summary_json(const ModelFile& file, const Model& model, bool components) {
   const auto bytes = std::span<const std::byte>(file.bytes);
-  nlohmann::json out{
-      {"format", std::to_string(blob::kVersionMajor) + "." + std::to_string(blob::kVersionMinor)},
-      {"bytes", file.bytes.size()},
-      {"crc32", crc32(bytes.first(bytes.size() - 4))},
-      {"label", std::string(model.label.data())},
-      {"dimension", D},
-      {"timing",
-       {{"duration", model.timing.duration},
-        {"phase_samples", model.timing.phase_samples},
-        {"time_step", model.timing.time_step}}},
-      {"tracking",
-       {{"control_cost", model.tracking.control_cost},
-        {"sigma_ctrl", model.tracking.sigma_ctrl},
-        {"min_precision", model.tracking.min_precision},
-        {"max_precision", model.tracking.max_precision}}},
-      {"left", section<D>(model.arm[0], components)},
-      {"right", section<D>(model.arm[1], components)},
-      {"fits_runtime_capacity", fits_runtime_capacity(model)}};
-  if (model.has_relative_model) out["relative"] = section<D>(model.relative, components);
+  nlohmann::json out{{"format", std::to_string(file.major) + "." + std::to_string(file.minor)},
+                     {"state", file.poses ? "poses" : "positions"},
+                     {"bytes", file.bytes.size()},
+                     {"crc32", crc32(bytes.first(bytes.size() - 4))},
+                     {"label", std::string(model.label.data())},
+                     {"dimension", file.dimension},
+                     {"timing",
+                      {{"duration", model.timing.duration},
+                       {"phase_samples", model.timing.phase_samples},
+                       {"time_step", model.timing.time_step}}},
+                     {"tracking",
+                      {{"control_cost", model.tracking.control_cost},
+                       {"sigma_ctrl", model.tracking.sigma_ctrl},
+                       {"min_precision", model.tracking.min_precision},
+                       {"max_precision", model.tracking.max_precision}}},
+                     {"fits_runtime_capacity", fits_runtime_capacity(model)}};
+  const char* names[] = {"left", "right"};
+  for (std::size_t h = 0; h < 2; ++h) {
+    if constexpr (requires { model.arm[h].chart; }) {
+      out[names[h]] = section(model.arm[h].chart, &model.arm[h].base, components);
+    } else {
+      out[names[h]] = section(model.arm[h], nullptr, components);
+    }
+  }
+  if (model.has_relative_model) out["relative"] = section(model.relative, nullptr, components);
   return out.dump();
 }
 
-template std::string model_summary_json<2>(const ModelFile&, const OfflineModel<2>&, bool);
-template std::string model_summary_json<3>(const ModelFile&, const OfflineModel<3>&, bool);
+template std::string model_summary_json(const ModelFile&, const OfflineModel<2>&, bool);
+template std::string model_summary_json(const ModelFile&, const OfflineModel<3>&, bool);
+template std::string model_summary_json(const ModelFile&, const OfflineBimanualPoseModel&, bool);
 
 }  // namespace birp::offline

@@ -1,4 +1,5 @@
 #include <offline/pose_fitting.hpp>
+#include <offline/pose_task_motion.hpp>
 #include <offline/task.hpp>
 
 namespace birp::offline {
@@ -9,33 +10,6 @@ PoseState<double> hand_state(const PhaseSamples& samples, std::size_t demo, Arm 
   const Eigen::MatrixXd& states = samples.states[demo][h];
   return {states.col(t).head<3>(), samples.orientations[demo][h][static_cast<std::size_t>(t)],
           states.col(t).tail<3>(), samples.angular_velocities[demo][h].col(t)};
-}
-
-Status fixed_pose_frame(const DemonstrationSet& set, const PhaseSamples& samples, std::size_t demo,
-                        Arm arm, const ModelFrame<double>& frame,
-                        const std::vector<ObjectSpec>& objects, PoseState<double>& out) {
-  const Eigen::Index last = samples.samples - 1;
-  switch (frame.kind) {
-    case FrameKind::Start:
-    case FrameKind::End: {
-      const PoseState<double> hand =
-          hand_state(samples, demo, arm, frame.kind == FrameKind::Start ? 0 : last);
-      out = {hand.position, hand.orientation};
-      return Status::Ok;
-    }
-    case FrameKind::Object: {
-      if (frame.object >= objects.size()) return Status::InvalidArgument;
-      const TaskObject object =
-          demonstration_task(set, demo, {objects[frame.object]}).objects.front();
-      out = {object.position, object.orientation.normalized()};
-      return Status::Ok;
-    }
-    case FrameKind::Relative:
-    case FrameKind::RelativeStart:
-    case FrameKind::RelativeEnd:
-      break;
-  }
-  return Status::InvalidArgument;
 }
 
 Status pose_frame_observations(const DemonstrationSet& set, const PhaseSamples& samples,
@@ -51,13 +25,12 @@ Status pose_frame_observations(const DemonstrationSet& set, const PhaseSamples& 
                              std::vector<Eigen::Quaterniond>(static_cast<std::size_t>(demos * T)));
   for (Eigen::Index i = 0; i < demos; ++i) {
     const auto demo = static_cast<std::size_t>(i);
+    const Task task = demonstration_task(set, demo, layout.objects);
     for (std::size_t j = 0; j < frames.size(); ++j) {
       const bool relative = frames[j].kind == FrameKind::Relative;
       PoseState<double> frame;
       if (!relative) {
-        const Status s =
-            fixed_pose_frame(set, samples, demo, arm, frames[j], layout.objects, frame);
-        if (!is_ok(s)) return s;
+        if (const Status s = task_pose_frame(task, arm, frames[j], frame); !is_ok(s)) return s;
       }
       for (Eigen::Index t = 0; t < T; ++t) {
         if (relative) frame = hand_state(samples, demo, other(arm), t);
@@ -73,10 +46,11 @@ Status pose_frame_observations(const DemonstrationSet& set, const PhaseSamples& 
   return Status::Ok;
 }
 
-Status fit_pose_model(const DemonstrationSet& set, const FrameLayout& layout, Arm arm,
-                      const FitOptions& options, OfflinePoseModel& out, EmReport& report) {
-  if (options.samples < 2 || options.samples > 65535) return Status::InvalidArgument;
-  const PhaseSamples samples = resample_demonstrations(set, options.samples);
+namespace {
+
+Status fit_pose_model(const DemonstrationSet& set, const PhaseSamples& samples,
+                      const FrameLayout& layout, Arm arm, const FitOptions& options,
+                      OfflinePoseModel& out, EmReport& report) {
   std::vector<Eigen::MatrixXd> data;
   OrientationData orientation;
   if (const Status s = pose_frame_observations(set, samples, layout, arm, data, orientation);
@@ -101,6 +75,38 @@ Status fit_pose_model(const DemonstrationSet& set, const FrameLayout& layout, Ar
       out.base[k][j] = gmm.orientation[k][j];
   }
   return Status::Ok;
+}
+
+bool valid_phase_grid(const DemonstrationSet& set, const FitOptions& options) {
+  return set.dimension == 3 && set.has_orientation && options.samples >= 2 &&
+         options.samples <= 65535;
+}
+
+}  // namespace
+
+Status fit_pose_model(const DemonstrationSet& set, const FrameLayout& layout, Arm arm,
+                      const FitOptions& options, OfflinePoseModel& out, EmReport& report) {
+  if (!valid_phase_grid(set, options)) return Status::InvalidArgument;
+  return fit_pose_model(set, resample_demonstrations(set, options.samples), layout, arm, options,
+                        out, report);
+}
+
+Status fit_bimanual_pose_model(const DemonstrationSet& set, const FrameLayout& layout,
+                               const FitOptions& options, OfflineBimanualPoseModel& out,
+                               FitReport& report) {
+  if (!valid_phase_grid(set, options)) return Status::InvalidArgument;
+  const PhaseSamples samples = resample_demonstrations(set, options.samples);
+  out = {};
+  set_model_settings(samples, options, !layout.relative.empty(), out);
+  for (const Arm arm : {Arm::Left, Arm::Right}) {
+    if (const Status s =
+            fit_pose_model(set, samples, layout, arm, options, out.of(arm), report.em[index(arm)]);
+        !is_ok(s)) {
+      return s;
+    }
+  }
+  if (!out.has_relative_model) return Status::Ok;
+  return fit_phase_model<3>(set, samples, layout, 2, options, out.relative, report.em[2]);
 }
 
 }  // namespace birp::offline

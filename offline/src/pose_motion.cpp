@@ -11,6 +11,11 @@ namespace birp::offline {
 
 namespace {
 
+// Offline there is time for slow linear convergence: frames far from the demonstrations' (the
+// real take's one demonstration with its box moved 11 cm) made the products and their Karcher
+// mean take 20 to 40 updates at a few phases; the runtime's default bound is 20.
+const ManifoldIteration<double> kGenerationIteration{ManifoldIteration<double>{}.tolerance, 100};
+
 constexpr int kPose = OfflinePoseModel::kPose;
 constexpr int kState = kPoseTangent;
 using ChartVector = Vec<double, kState>;
@@ -107,7 +112,10 @@ Status generate_pose_follower(const OfflinePoseModel& model,
     PhaseWeights<double, kMaxComponents> w;
     const double phase = static_cast<double>(t) / static_cast<double>(leader.size() - 1);
     if (const Status s = reference.weights_at(phase, w); !is_ok(s)) return s;
-    if (const Status s = reference.mean(w, leader[t], {}, references[t]); !is_ok(s)) return s;
+    if (const Status s = reference.mean(w, leader[t], kGenerationIteration, references[t]);
+        !is_ok(s)) {
+      return s;
+    }
   }
   return track_pose_references(references, start, tracking, time_step, out);
 }

@@ -41,6 +41,32 @@ Eigen::VectorXd vector_from(const nlohmann::json& j, int size, const std::string
   return v;
 }
 
+// [qx, qy, qz, qw], a unit quaternion to kQuaternionNormTolerance.
+Eigen::Quaterniond quaternion_from(const nlohmann::json& j, const std::string& what) {
+  const Eigen::VectorXd q = vector_from(j, 4, what);
+  if (std::abs(q.norm() - 1.0) > kQuaternionNormTolerance) {
+    throw std::invalid_argument(what + " is not a unit quaternion [qx, qy, qz, qw]");
+  }
+  return Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+}
+
+nlohmann::json quaternion_json(const Eigen::Quaterniond& q) {
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+// The normalised sum of sign-aligned quaternions: the mean of a tight set.
+struct QuaternionSum {
+  Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+  void add(const Eigen::Quaterniond& q) {
+    sum += q.coeffs().dot(sum) < 0 ? -q.coeffs() : q.coeffs();
+  }
+  [[nodiscard]] Eigen::Quaterniond mean() const {
+    Eigen::Quaterniond q;
+    q.coeffs() = sum.normalized();
+    return q;
+  }
+};
+
 }  // namespace
 
 Task demonstration_task(const DemonstrationSet& set, std::size_t demo,
@@ -51,7 +77,12 @@ Task demonstration_task(const DemonstrationSet& set, std::size_t demo,
   for (std::size_t h = 0; h < 2; ++h) {
     task.start[h] = d.arm[h].position.col(0);
     task.end[h] = d.arm[h].position.col(d.arm[h].position.cols() - 1);
+    if (set.has_orientation && !d.arm[h].orientation.empty()) {
+      task.start_orientation[h] = d.arm[h].orientation.front();
+      task.end_orientation[h] = d.arm[h].orientation.back();
+    }
   }
+  task.has_hand_orientation = set.has_orientation && set.dimension == 3;
   for (const ObjectSpec& spec : objects)
     task.objects.push_back(object_pose(set, d, spec));
   return task;
@@ -59,29 +90,34 @@ Task demonstration_task(const DemonstrationSet& set, std::size_t demo,
 
 Task mean_task(const DemonstrationSet& set, const std::vector<ObjectSpec>& objects) {
   Task mean = demonstration_task(set, 0, objects);
-  std::vector<Eigen::Vector4d> orientation_sum;
-  for (const TaskObject& o : mean.objects)
-    orientation_sum.push_back(o.orientation.coeffs());
-  for (std::size_t i = 1; i < set.demos.size(); ++i) {
+  std::vector<QuaternionSum> objects_orientation(objects.size());
+  std::array<QuaternionSum, 2> start_orientation;
+  std::array<QuaternionSum, 2> end_orientation;
+  for (std::size_t i = 0; i < set.demos.size(); ++i) {
     const Task t = demonstration_task(set, i, objects);
     for (std::size_t h = 0; h < 2; ++h) {
-      mean.start[h] += t.start[h];
-      mean.end[h] += t.end[h];
+      if (i > 0) {
+        mean.start[h] += t.start[h];
+        mean.end[h] += t.end[h];
+      }
+      start_orientation[h].add(t.start_orientation[h]);
+      end_orientation[h].add(t.end_orientation[h]);
     }
     for (std::size_t o = 0; o < objects.size(); ++o) {
-      mean.objects[o].position += t.objects[o].position;
-      const Eigen::Vector4d q = t.objects[o].orientation.coeffs();
-      orientation_sum[o] += q.dot(orientation_sum[o]) < 0 ? -q : q;
+      if (i > 0) mean.objects[o].position += t.objects[o].position;
+      objects_orientation[o].add(t.objects[o].orientation);
     }
   }
   const auto n = static_cast<double>(set.demos.size());
   for (std::size_t h = 0; h < 2; ++h) {
     mean.start[h] /= n;
     mean.end[h] /= n;
+    mean.start_orientation[h] = start_orientation[h].mean();
+    mean.end_orientation[h] = end_orientation[h].mean();
   }
   for (std::size_t o = 0; o < objects.size(); ++o) {
     mean.objects[o].position /= n;
-    mean.objects[o].orientation.coeffs() = orientation_sum[o].normalized();
+    mean.objects[o].orientation = objects_orientation[o].mean();
   }
   return mean;
 }
@@ -114,6 +150,17 @@ Task parse_task(std::string_view text, const std::string& source) {
       task.end[h] =
           vector_from(j.at("end").at(arms[h]), task.dimension, source + ": end." + arms[h]);
     }
+    // Both or neither: a pose model needs the hands' start and end orientations.
+    task.has_hand_orientation = j.contains("start_orientation") || j.contains("end_orientation");
+    if (task.has_hand_orientation && task.dimension != 3) {
+      throw std::invalid_argument(source + ": hand orientations need dimension 3");
+    }
+    for (std::size_t h = 0; h < 2 && task.has_hand_orientation; ++h) {
+      task.start_orientation[h] = quaternion_from(j.at("start_orientation").at(arms[h]),
+                                                  source + ": start_orientation." + arms[h]);
+      task.end_orientation[h] = quaternion_from(j.at("end_orientation").at(arms[h]),
+                                                source + ": end_orientation." + arms[h]);
+    }
     if (j.contains("objects")) {
       for (const nlohmann::json& o : j.at("objects")) {
         TaskObject object;
@@ -121,13 +168,8 @@ Task parse_task(std::string_view text, const std::string& source) {
         object.position = vector_from(o.at("position"), task.dimension,
                                       source + ": object " + object.name + " position");
         if (o.contains("orientation")) {
-          const Eigen::VectorXd q = vector_from(
-              o.at("orientation"), 4, source + ": object " + object.name + " orientation");
-          if (std::abs(q.norm() - 1.0) > kQuaternionNormTolerance) {
-            throw std::invalid_argument(source + ": object " + object.name +
-                                        " orientation is not a unit quaternion [qx, qy, qz, qw]");
-          }
-          object.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized();
+          object.orientation = quaternion_from(o.at("orientation"),
+                                               source + ": object " + object.name + " orientation");
         }
         task.objects.push_back(std::move(object));
       }
@@ -149,12 +191,17 @@ std::string task_json(const Task& task) {
   j["dimension"] = task.dimension;
   j["start"] = {{"left", json_array(task.start[0])}, {"right", json_array(task.start[1])}};
   j["end"] = {{"left", json_array(task.end[0])}, {"right", json_array(task.end[1])}};
+  if (task.has_hand_orientation) {
+    for (const auto& [name, q] : {std::pair{"start_orientation", &task.start_orientation},
+                                  std::pair{"end_orientation", &task.end_orientation}}) {
+      j[name] = {{"left", quaternion_json((*q)[0])}, {"right", quaternion_json((*q)[1])}};
+    }
+  }
   j["objects"] = nlohmann::json::array();
   for (const TaskObject& o : task.objects) {
-    const Eigen::Quaterniond& q = o.orientation;
     j["objects"].push_back({{"name", o.name},
                             {"position", json_array(o.position)},
-                            {"orientation", {q.x(), q.y(), q.z(), q.w()}}});
+                            {"orientation", quaternion_json(o.orientation)}});
   }
   return j.dump(1);
 }

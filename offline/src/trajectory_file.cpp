@@ -11,6 +11,7 @@ namespace birp::offline {
 
 namespace {
 const std::vector<std::string> kLeaderColumns{"time", "x", "y", "z", "qx", "qy", "qz", "qw"};
+constexpr double kLeaderQuaternionTolerance = 1e-3;  // a CSV's printed digits
 }  // namespace
 
 void check_trajectory(const Trajectory& trajectory, const std::string& source, int first_line) {
@@ -29,6 +30,14 @@ void check_trajectory(const Trajectory& trajectory, const std::string& source, i
     if (!trajectory.position.col(static_cast<Eigen::Index>(t)).allFinite()) {
       throw std::invalid_argument(where + ": non-finite position");
     }
+    if (!trajectory.orientation.empty() &&
+        !(std::abs(trajectory.orientation[t].norm() - 1.0) <= kLeaderQuaternionTolerance)) {
+      throw std::invalid_argument(where + ": orientation is not a unit quaternion");
+    }
+  }
+  if (!trajectory.orientation.empty() && trajectory.orientation.size() != time.size()) {
+    throw std::invalid_argument(source + ": " + std::to_string(trajectory.orientation.size()) +
+                                " orientations for " + std::to_string(time.size()) + " times");
   }
 }
 
@@ -41,7 +50,13 @@ Trajectory read_leader_trajectory(const std::filesystem::path& path, Arm arm, in
       if (dimension != 3 && dimension != 2) throw std::invalid_argument("dimension 2 or 3");
       out.time.assign(table.values.col(0).data(), table.values.col(0).data() + table.values.rows());
       out.position = table.values.middleCols(1, dimension).transpose();
+      for (Eigen::Index t = 0; dimension == 3 && t < table.values.rows(); ++t) {
+        const auto& row = table.values.row(t);
+        out.orientation.emplace_back(row[7], row[4], row[5], row[6]);
+      }
       check_trajectory(out, source, 2);
+      for (Eigen::Quaterniond& q : out.orientation)
+        q.normalize();
       return out;
     }
   }
@@ -53,6 +68,7 @@ Trajectory read_leader_trajectory(const std::filesystem::path& path, Arm arm, in
   }
   out.time = set.demos.front().time;
   out.position = set.demos.front().arm[index(arm)].position;
+  out.orientation = set.demos.front().arm[index(arm)].orientation;
   return out;
 }
 
@@ -72,7 +88,10 @@ void stage_leader_csv(const Trajectory& trajectory, const std::filesystem::path&
     table.values(t, 0) = trajectory.time[static_cast<std::size_t>(t)];
     table.values.block(t, 1, 1, trajectory.position.rows()) =
         trajectory.position.col(t).transpose();
-    table.values(t, 7) = 1.0;  // qw: the identity orientation
+    const Eigen::Quaterniond q = trajectory.orientation.empty()
+                                     ? Eigen::Quaterniond::Identity()
+                                     : trajectory.orientation[static_cast<std::size_t>(t)];
+    table.values.block<1, 4>(t, 4) = q.coeffs().transpose();  // qx, qy, qz, qw
   }
   outputs.stage(path, [&](std::ostream& out) { write_csv_table(table, out); });
 }
@@ -83,6 +102,27 @@ Eigen::MatrixXd leader_states(const Trajectory& trajectory, double dt, int sampl
     query[static_cast<std::size_t>(t)] = trajectory.time.front() + t * dt;
   return states_from_positions(interpolate_positions(trajectory.time, trajectory.position, query),
                                dt);
+}
+
+std::vector<PoseState<double>> leader_pose_states(const Trajectory& trajectory, double dt,
+                                                  int samples) {
+  if (trajectory.orientation.empty()) {
+    throw std::invalid_argument(
+        "the leader's trajectory has no orientations (a pose model needs them)");
+  }
+  std::vector<double> query(static_cast<std::size_t>(samples));
+  for (int t = 0; t < samples; ++t)
+    query[static_cast<std::size_t>(t)] = trajectory.time.front() + t * dt;
+  const Eigen::MatrixXd states = leader_states(trajectory, dt, samples);
+  const std::vector<Eigen::Quaterniond> q =
+      interpolate_orientations(trajectory.time, trajectory.orientation, query);
+  const Eigen::MatrixXd w = angular_velocities(q, dt);
+  std::vector<PoseState<double>> out(static_cast<std::size_t>(samples));
+  for (int t = 0; t < samples; ++t) {
+    const auto i = static_cast<std::size_t>(t);
+    out[i] = {states.col(t).head<3>(), q[i], states.col(t).tail<3>(), w.col(t)};
+  }
+  return out;
 }
 
 DemonstrationSet as_demonstrations(const std::array<Eigen::MatrixXd, 2>& positions, double dt) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <birp/bimanual_model.hpp>
+#include <birp/bimanual_pose_model.hpp>
 #include <birp/pose_model.hpp>
 #include <birp/task_parameters.hpp>
 
@@ -24,5 +25,6 @@ using OfflinePhaseModel = PhaseModel<double, D, kMaxComponents, kMaxFrames>;
 template <int D>
 using OfflineTask = TaskParameters<double, D, kMaxObjects>;
 using OfflinePoseModel = PoseModel<double, kMaxComponents, kMaxFrames>;
+using OfflineBimanualPoseModel = BimanualPoseModel<double, kMaxComponents, kMaxFrames>;
 
 }  // namespace birp::offline

@@ -19,11 +19,14 @@ struct InvalidBlob : std::runtime_error {
   BlobReport report;
 };
 
-// A model blob's bytes and its position dimension (byte 20), read before choosing the
-// instantiation.
+// A model blob's bytes, format version, position dimension (byte 20) and kind (byte 23 of a 2.0
+// blob), read before choosing the instantiation.
 struct ModelFile {
   std::vector<std::byte> bytes;
   int dimension = 0;
+  int major = 0;
+  int minor = 0;
+  bool poses = false;  // a pose model (format 2.0, state 1)
 };
 // Throws InvalidBlob, prefixed with `source`, for bytes that are not a blob or whose dimension is
 // not 2 or 3 (the full check is load_model's).
@@ -37,13 +40,17 @@ struct ModelFile {
 // "checksum (BadChecksum) at byte 2084" style text of a refused blob.
 [[nodiscard]] std::string describe(const BlobReport& report);
 
-// The blob validated into the offline model; throws InvalidBlob.
+// The blob validated into `model` (an OfflineModel<D> or OfflineBimanualPoseModel); throws
+// InvalidBlob.
+template <typename Model>
+void load_model(const ModelFile& file, const std::string& source, Model& model) {
+  const BlobReport report = read_model_blob(file.bytes, model);
+  if (!is_ok(report.status)) throw InvalidBlob(report, source + ": " + describe(report));
+}
 template <int D>
 [[nodiscard]] OfflineModel<D> load_model(const ModelFile& file, const std::string& source) {
   OfflineModel<D> model;
-  const BlobReport report =
-      read_model_blob<double, D, kMaxComponents, kMaxFrames>(file.bytes, model);
-  if (!is_ok(report.status)) throw InvalidBlob(report, source + ": " + describe(report));
+  load_model(file, source, model);
   return model;
 }
 

@@ -105,6 +105,42 @@ template <int D>
   return Status::Ok;
 }
 
+// What every model blob holds besides its models: the phase grid of `samples`, the tracking
+// parameters (sigma_ctrl 0 without a relative-motion model) and the label of `options`.
+template <typename Model>
+void set_model_settings(const PhaseSamples& samples, const FitOptions& options,
+                        bool has_relative_model, Model& out) {
+  out.timing.duration = samples.mean_duration;
+  out.timing.phase_samples = static_cast<std::uint16_t>(options.samples);
+  out.timing.time_step = samples.mean_duration / (options.samples - 1);
+  out.tracking = options.tracking;
+  out.has_relative_model = has_relative_model;
+  if (!out.has_relative_model) out.tracking.sigma_ctrl = 0.0;
+  out.label.fill('\0');
+  std::copy_n(options.label.begin(), std::min(options.label.size(), out.label.size() - 1),
+              out.label.begin());
+}
+
+// EM for one position model of the layout (`role` as frame_observations'), then its GMR form.
+template <int D>
+[[nodiscard]] Status fit_phase_model(const DemonstrationSet& set, const PhaseSamples& samples,
+                                     const FrameLayout& layout, std::size_t role,
+                                     const FitOptions& options, OfflinePhaseModel<D>& out,
+                                     EmReport& report) {
+  constexpr std::array<const char*, 3> kNames{"left", "right", "relative"};
+  std::vector<Eigen::MatrixXd> data;
+  if (const Status s = frame_observations<D>(set, samples, layout, role, data); !is_ok(s)) {
+    return s;
+  }
+  EmOptions em = options.em;
+  em.progress = [&](int iteration, double ll) {
+    if (options.progress) options.progress(kNames[role], iteration, ll);
+  };
+  TpGmm gmm;
+  if (const Status s = fit_tp_gmm(data, em, gmm, report); !is_ok(s)) return s;
+  return to_phase_model<D>(gmm, role < 2 ? layout.arm[role] : layout.relative, out);
+}
+
 // EM for every model of the layout, then the fixed-capacity form that blobs hold.
 template <int D>
 [[nodiscard]] Status fit_bimanual_model(const DemonstrationSet& set, const FrameLayout& layout,
@@ -115,30 +151,14 @@ template <int D>
   }
   const PhaseSamples samples = resample_demonstrations(set, options.samples);
   out = {};
-  out.timing.duration = samples.mean_duration;
-  out.timing.phase_samples = static_cast<std::uint16_t>(options.samples);
-  out.timing.time_step = samples.mean_duration / (options.samples - 1);
-  out.tracking = options.tracking;
-  out.has_relative_model = !layout.relative.empty();
-  if (!out.has_relative_model) out.tracking.sigma_ctrl = 0.0;
-  out.label.fill('\0');
-  std::copy_n(options.label.begin(), std::min(options.label.size(), out.label.size() - 1),
-              out.label.begin());
-  constexpr std::array<const char*, 3> kNames{"left", "right", "relative"};
+  set_model_settings(samples, options, !layout.relative.empty(), out);
   for (std::size_t role = 0; role < (out.has_relative_model ? 3U : 2U); ++role) {
-    std::vector<Eigen::MatrixXd> data;
-    if (const Status s = frame_observations<D>(set, samples, layout, role, data); !is_ok(s)) {
+    auto& model = role < 2 ? out.arm[role] : out.relative;
+    if (const Status s =
+            fit_phase_model<D>(set, samples, layout, role, options, model, report.em[role]);
+        !is_ok(s)) {
       return s;
     }
-    EmOptions em = options.em;
-    em.progress = [&](int iteration, double ll) {
-      if (options.progress) options.progress(kNames[role], iteration, ll);
-    };
-    TpGmm gmm;
-    if (const Status s = fit_tp_gmm(data, em, gmm, report.em[role]); !is_ok(s)) return s;
-    const auto& frames = role < 2 ? layout.arm[role] : layout.relative;
-    auto& model = role < 2 ? out.arm[role] : out.relative;
-    if (const Status s = to_phase_model<D>(gmm, frames, model); !is_ok(s)) return s;
   }
   return Status::Ok;
 }

@@ -20,16 +20,8 @@ namespace birp::offline {
 [[nodiscard]] PoseState<double> hand_state(const PhaseSamples& samples, std::size_t demo, Arm arm,
                                            Eigen::Index t);
 
-// The world pose of a fixed frame of `arm` in demonstration `demo`, at rest: start and end are
-// the hand's own pose at the first and last phase sample, an object frame is the object's pose as
-// its ObjectSpec (of `objects`) says. InvalidArgument for the relative frames and objects that
-// are not there.
-[[nodiscard]] Status fixed_pose_frame(const DemonstrationSet& set, const PhaseSamples& samples,
-                                      std::size_t demo, Arm arm, const ModelFrame<double>& frame,
-                                      const std::vector<ObjectSpec>& objects,
-                                      PoseState<double>& out);
-
-// The observations of `arm`'s pose in its frames of the layout, for fit_tp_gmm with orientation:
+// The observations of `arm`'s pose in its frames of the layout (each demonstration's frames as
+// task_pose_frame finds them in its demonstration_task), for fit_tp_gmm with orientation:
 // per frame a (1 + kPoseTangent) x (demos T) matrix, row 0 the phase, then the hand seen in the
 // frame (pose_to_frame) as [p; chart; v; w], the chart rows left for EM; and the hand's
 // orientation seen in each frame. The relative frame is the other hand's state at the same step.
@@ -44,5 +36,12 @@ namespace birp::offline {
 [[nodiscard]] Status fit_pose_model(const DemonstrationSet& set, const FrameLayout& layout, Arm arm,
                                     const FitOptions& options, OfflinePoseModel& out,
                                     EmReport& report);
+
+// Both hands' pose models and, when the layout has relative-motion frames, the relative-motion
+// model over positions (fit_bimanual_model's), with the blob's settings: what `birp fit` writes
+// for demonstrations with orientation. InvalidArgument unless they are 3-D with orientation.
+[[nodiscard]] Status fit_bimanual_pose_model(const DemonstrationSet& set, const FrameLayout& layout,
+                                             const FitOptions& options,
+                                             OfflineBimanualPoseModel& out, FitReport& report);
 
 }  // namespace birp::offline

@@ -35,11 +35,19 @@ struct Task {
   int dimension = 3;
   std::array<Eigen::VectorXd, 2> start;  // indexed by birp::index(Arm)
   std::array<Eigen::VectorXd, 2> end;
+  // The hands' orientations there, for pose models (docs/method-notes.md "Orientation"): set
+  // when the demonstrations carry them or the task file gives them.
+  bool has_hand_orientation = false;
+  std::array<Eigen::Quaterniond, 2> start_orientation{Eigen::Quaterniond::Identity(),
+                                                      Eigen::Quaterniond::Identity()};
+  std::array<Eigen::Quaterniond, 2> end_orientation{Eigen::Quaterniond::Identity(),
+                                                    Eigen::Quaterniond::Identity()};
   std::vector<TaskObject> objects;
 };
 
-// The task of demonstration `demo` (its first and last samples), or the mean over all of them
-// (positions averaged, orientations by the normalised mean of sign-aligned quaternions).
+// The task of demonstration `demo` (its first and last samples, the hands' orientations when the
+// set has them), or the mean over all of them (positions averaged, orientations by the
+// normalised mean of sign-aligned quaternions).
 [[nodiscard]] Task demonstration_task(const DemonstrationSet& set, std::size_t demo,
                                       const std::vector<ObjectSpec>& objects);
 [[nodiscard]] Task mean_task(const DemonstrationSet& set, const std::vector<ObjectSpec>& objects);

@@ -1,9 +1,12 @@
 // `birp` as a user runs it: exit statuses, messages, and what is (not) written.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -346,6 +349,147 @@ TEST(Cli, PouringLeaderFollowerPipeline) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("does the model support this mode"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.csv"));
+}
+
+// The column `name` of a canonical CSV (header on the first line).
+std::vector<double> csv_column(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::istringstream cells(line);
+  for (std::string cell; std::getline(cells, cell, ',');)
+    header.push_back(cell);
+  const auto at = std::find(header.begin(), header.end(), name);
+  if (at == header.end()) return {};
+  const auto column = static_cast<std::size_t>(at - header.begin());
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    for (std::size_t c = 0; c <= column; ++c)
+      std::getline(row, cell, ',');
+    out.push_back(std::stod(cell));
+  }
+  return out;
+}
+
+// Pose models from the command line: fit with --orientation writes a 2.0 pose blob, inspect
+// says so, generate writes unit quaternions for both hands, the leader's motion read back with
+// its orientations gives the same follower (to 1e-3: the file's leader has its rates from
+// central differences, the generated one from the tracker), and what a pose model cannot do is
+// refused, writing nothing.
+TEST(Cli, PoseModelsFromFitToGenerate) {
+  const TempDir dir;
+  ASSERT_EQ(birp(dir, "synth pouring --demos 4 -o pour.csv").status, 0);
+  CliRun r = birp(dir,
+                  "fit pour.csv -o pour.birp --orientation on --components 3 "
+                  "--left-frames start,end,cup --right-frames start,end,relative,cup");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("orientation: learned (a pose model)"), std::string::npos) << r.err;
+  r = birp(dir, "inspect pour.birp --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["format"], "2.0");
+  EXPECT_EQ(summary["state"], "poses");
+  EXPECT_EQ(summary["right"]["frames"].size(), 4U);
+  r = birp(dir, "inspect pour.birp --components");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("orientation (x y z w)"), std::string::npos) << r.out;
+
+  r = birp(dir,
+           "generate pour.birp --task pour.task.json --mode leader-follower -o lf.csv "
+           "--leader-csv leader.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("with orientation"), std::string::npos) << r.err;
+  const std::string motion = read(dir / "lf.csv");
+  for (const std::string hand : {"left", "right"}) {
+    const std::vector<double> qx = csv_column(motion, hand + "_qx");
+    const std::vector<double> qy = csv_column(motion, hand + "_qy");
+    const std::vector<double> qz = csv_column(motion, hand + "_qz");
+    const std::vector<double> qw = csv_column(motion, hand + "_qw");
+    ASSERT_FALSE(qw.empty()) << hand;
+    for (std::size_t t = 0; t < qw.size(); ++t) {
+      EXPECT_NEAR(qx[t] * qx[t] + qy[t] * qy[t] + qz[t] * qz[t] + qw[t] * qw[t], 1.0, 1e-9);
+    }
+  }
+  // The bottle hand tilts by more than a radian about the cup's x axis (the synthetic pour).
+  const std::vector<double> qw = csv_column(motion, "right_qw");
+  EXPECT_LT(std::abs(qw.back()), std::cos(0.5));
+  r = birp(dir,
+           "generate pour.birp --task pour.task.json --mode leader-follower "
+           "--leader-trajectory leader.csv -o again.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string again = read(dir / "again.csv");
+  for (const std::string column : {"right_x", "right_z", "right_qx", "right_qw"}) {
+    const std::vector<double> a = csv_column(motion, column);
+    const std::vector<double> b = csv_column(again, column);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t t = 0; t < a.size(); ++t)
+      EXPECT_NEAR(a[t], b[t], 1e-3) << column << " at " << t;
+  }
+
+  r = birp(dir, "generate pour.birp --task pour.task.json --mode coordinated -o x.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("coordination in control (coordinated, all) is positional"),
+            std::string::npos)
+      << r.err;
+  r = birp(dir,
+           "generate pour.birp --start-left 0.6,0.2,1 --start-right 0.6,-0.2,1 "
+           "--end-left 0.8,0,1 --end-right 0.8,-0.1,1.1 -o x.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("a pose model needs --task"), std::string::npos) << r.err;
+  {
+    nlohmann::json task = nlohmann::json::parse(read(dir / "pour.task.json"));
+    task.erase("start_orientation");
+    task.erase("end_orientation");
+    std::ofstream(dir / "bare.task.json") << task.dump();
+  }
+  r = birp(dir, "generate pour.birp --task bare.task.json -o x.csv");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("a pose model needs the hands' orientations"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.csv"));
+
+  ASSERT_EQ(birp(dir, "synth bezier2d -o planar.csv").status, 0);
+  r = birp(dir, "fit planar.csv -o planar.birp --orientation on");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("carry no hand orientations"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "planar.birp"));
+  r = birp(dir, "fit pour.csv -o x.birp --orientation sometimes");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--orientation: 'sometimes' (auto, on or off)"), std::string::npos) << r.err;
+}
+
+// The real Motive take, with orientation, for a box put elsewhere: import, fit on its one
+// demonstration, generate. At the start both hands are at their given poses; what they do next
+// is the one demonstration's motion seen from the frames (docs/method-notes.md "One
+// demonstration").
+TEST(Cli, TheRealTakeWithOrientationForAMovedBox) {
+  const TempDir dir;
+  ASSERT_EQ(
+      birp(dir, "import motive '" + kTake + "' --left Left --right Right --object Box -o take.csv")
+          .status,
+      0);
+  CliRun r = birp(
+      dir, "fit take.csv -o take.birp --orientation auto --frames start,end,box --components 4");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("orientation: learned"), std::string::npos) << r.err;
+  nlohmann::json task = nlohmann::json::parse(read(dir / "take.task.json"));
+  task["objects"][0]["position"][0] = task["objects"][0]["position"][0].get<double>() + 0.10;
+  task["objects"][0]["position"][1] = task["objects"][0]["position"][1].get<double>() + 0.05;
+  std::ofstream(dir / "moved.task.json") << task.dump();
+  r = birp(dir, "generate take.birp --task moved.task.json -o moved.csv");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string motion = read(dir / "moved.csv");
+  const std::vector<double> qw = csv_column(motion, "left_qw");
+  const std::vector<double> qx = csv_column(motion, "left_qx");
+  ASSERT_EQ(qw.size(), 100U);
+  const std::vector<double> start = task["start_orientation"]["left"].get<std::vector<double>>();
+  // q and -q are one orientation: compare |<q, start>|.
+  EXPECT_NEAR(
+      std::abs(qx[0] * start[0] + qw[0] * start[3] + csv_column(motion, "left_qy")[0] * start[1] +
+               csv_column(motion, "left_qz")[0] * start[2]),
+      1.0, 1e-9);
 }
 
 // No command overwrites one of its inputs, or writes two outputs to one file: refused (exit 2,

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <offline/pose_fitting.hpp>
 #include <offline/pose_motion.hpp>
+#include <offline/pose_task_motion.hpp>
 #include <offline/synthetic_demonstrations.hpp>
 #include <random>
 
@@ -100,14 +101,9 @@ FittedFollower fit_follower(const std::string& follower_frames) {
   EmReport report;
   EXPECT_EQ(fit_pose_model(demos, layout, Arm::Right, options, out.model, report), Status::Ok);
   const PhaseSamples samples = resample_demonstrations(demos, options.samples);
-  for (const ModelFrame<double>& frame : layout.arm[index(Arm::Right)]) {
-    PoseState<double> pose;
-    if (frame.kind != FrameKind::Relative) {
-      EXPECT_EQ(fixed_pose_frame(demos, samples, 0, Arm::Right, frame, layout.objects, pose),
-                Status::Ok);
-    }
-    out.frames.push_back(pose);
-  }
+  EXPECT_EQ(task_pose_frames(demonstration_task(demos, 0, layout.objects), Arm::Right, out.model,
+                             out.frames),
+            Status::Ok);
   out.start = hand_state(samples, 0, Arm::Right, 0);
   out.time_step = samples.mean_duration / (options.samples - 1);
   return out;
