@@ -34,10 +34,13 @@ void add_frame_panels(const offline::ModelFile& file, const std::string& source,
     figure.panels.push_back(std::move(p));
 }
 
-offline::MotionPair motion_of(const std::string& path) {
-  const offline::DemonstrationSet set = offline::read_demonstrations(path);
-  return {{set.demos.front().arm[0].position, set.demos.front().arm[1].position}};
+offline::MotionPair motion_of(const offline::DemonstrationSet& set) {
+  const offline::Demonstration& demo = set.demos.front();
+  return {{demo.arm[0].position, demo.arm[1].position},
+          {demo.arm[0].orientation, demo.arm[1].orientation}};
 }
+
+constexpr const char* kRotationTitle = "rotation from the start (rad) over the phase";
 
 }  // namespace
 
@@ -48,7 +51,9 @@ int plot_command(std::span<char* const> arguments) {
       "Gaussians in each of its frames (one-standard-deviation ellipses over the\n"
       "demonstrations seen from that frame; needs --demos), and a generated motion beside a\n"
       "baseline (e.g. without coordination) in light colours. 3-D data is drawn in an oblique\n"
-      "view.",
+      "view. With orientations (a pose model's motion, or demonstrations that carry them): the\n"
+      "hands' triads along the motion (x y z: red green blue) and each hand's rotation from\n"
+      "its start over the phase.",
       {{"--demos", "FILE", "demonstrations (.csv or .npy)"},
        {"--model", "FILE", "model blob"},
        {"--task", "FILE", "the model's task file, for its object names (default MODEL.task.json)"},
@@ -78,6 +83,10 @@ int plot_command(std::span<char* const> arguments) {
   if (args.given("--demos")) {
     const offline::DemonstrationSet demos = offline::read_demonstrations(args.value("--demos"));
     figure.panels.push_back(offline::demonstrations_panel(demos, "demonstrations"));
+    if (demos.has_orientation) {
+      figure.panels.push_back(
+          offline::rotation_panel(demos, std::string("demonstrations: ") + kRotationTitle));
+    }
     if (args.given("--model")) {
       const std::string source = args.value("--model");
       const std::filesystem::path task_path = args.given("--task")
@@ -86,6 +95,11 @@ int plot_command(std::span<char* const> arguments) {
       std::vector<offline::ObjectSpec> objects;
       if (std::filesystem::exists(task_path)) objects = object_specs(offline::read_task(task_path));
       const offline::ModelFile file = offline::read_model_file(source);
+      if (file.poses) {
+        throw std::runtime_error(source +
+                                 ": a pose model; its frames (which turn with the hands) are not "
+                                 "drawn yet: plot its demonstrations and motions instead");
+      }
       if (file.dimension != demos.dimension) {
         throw std::runtime_error(source + ": a " + std::to_string(file.dimension) +
                                  "-D model for " + std::to_string(demos.dimension) +
@@ -99,9 +113,13 @@ int plot_command(std::span<char* const> arguments) {
     }
   }
   if (args.given("--motion")) {
-    const offline::MotionPair motion = motion_of(args.value("--motion"));
+    const offline::DemonstrationSet motion_set =
+        offline::read_demonstrations(args.value("--motion"));
+    const offline::MotionPair motion = motion_of(motion_set);
     offline::MotionPair baseline;
-    if (args.given("--baseline")) baseline = motion_of(args.value("--baseline"));
+    if (args.given("--baseline")) {
+      baseline = motion_of(offline::read_demonstrations(args.value("--baseline")));
+    }
     Eigen::VectorXd meet;
     if (args.given("--meet")) {
       const std::vector<double> v = offline::parse_numbers(
@@ -111,6 +129,10 @@ int plot_command(std::span<char* const> arguments) {
     figure.panels.push_back(offline::motion_panel(
         args.given("--baseline") ? "motion (light: baseline)" : "motion", motion,
         args.given("--baseline") ? &baseline : nullptr, args.given("--meet") ? &meet : nullptr));
+    if (motion_set.has_orientation) {
+      figure.panels.push_back(
+          offline::rotation_panel(motion_set, std::string("motion: ") + kRotationTitle));
+    }
   }
   figure.columns = 4;
   const std::string svg = offline::render_svg(figure);

@@ -163,7 +163,7 @@ Status run_paper_experiments(const PaperSettings& settings,
           figure.panels.push_back(std::move(p));
       }
       motions.push_back(motion_panel(std::string(to_string(method)) + " vs none",
-                                     MotionPair{artifacts.positions}, &baseline, &meet));
+                                     MotionPair{artifacts.positions, {}}, &baseline, &meet));
     }
     for (FigurePanel& p : motions)
       figure.panels.push_back(std::move(p));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,7 @@ struct Figure {
 inline const std::string kLeftColor = "#d62728";
 inline const std::string kRightColor = "#1f77b4";
 inline const std::string kObjectColor = "#2ca02c";
+inline const std::array<std::string, 3> kAxisColors{"#e41a1c", "#4daf4a", "#377eb8"};  // x y z
 
 // An SVG document of the figure: panels in a grid, each with equal scales on its axes.
 [[nodiscard]] std::string render_svg(const Figure& figure);

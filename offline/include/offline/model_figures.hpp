@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 namespace birp::offline {
 
 // Building blocks of the paper's Fig. 3 style (demonstrations | the model in each frame |
@@ -16,12 +18,24 @@ namespace birp::offline {
                                                const std::string& title);
 
 // Left and right positions (D x T each) in full colour, a baseline (no coordination) in light
-// colour when given, and an optional marker (the meeting point).
+// colour when given, and an optional marker (the meeting point). With orientations (a pose
+// model's motion), the hands' triads along the paths.
 struct MotionPair {
   std::array<Eigen::MatrixXd, 2> positions;
+  std::array<std::vector<Eigen::Quaterniond>, 2> orientations;  // empty, or one per position
 };
 [[nodiscard]] FigurePanel motion_panel(const std::string& title, const MotionPair& motion,
                                        const MotionPair* baseline, const Eigen::VectorXd* meet);
+
+// The hand's axes (x, y, z in kAxisColors, `length` long) at every `every`-th sample of a track
+// with orientations, as 2-point curves.
+void add_triads(const Eigen::MatrixXd& positions,
+                const std::vector<Eigen::Quaterniond>& orientations, int every, double length,
+                FigurePanel& panel);
+
+// Each hand's rotation away from its first orientation (the angle of q_0^-1 q_t, radians) over
+// the phase: one curve per hand of each demonstration with orientations.
+[[nodiscard]] FigurePanel rotation_panel(const DemonstrationSet& set, const std::string& title);
 
 // The frames of a model's layout as fitted: which frames and objects (the layout `birp fit`
 // built), recovered from a model's frames and the task's object names.

@@ -302,8 +302,9 @@ TEST(Cli, BoxCarryingPipeline) {
 
   r = birp(dir, "plot --demos box.csv --model box.birp --motion motion.csv -o box.svg");
   ASSERT_EQ(r.status, 0) << r.err;
-  // demonstrations, 2 arms x 4 frames, the motion
-  EXPECT_NE(r.err.find("(10 panels)"), std::string::npos) << r.err;
+  // demonstrations, their hands' rotations (the box demonstrations carry orientations), 2 arms x
+  // 4 frames, the motion
+  EXPECT_NE(r.err.find("(11 panels)"), std::string::npos) << r.err;
   EXPECT_NE(read(dir / "box.svg").find("left in frame object 1 (box@end)"), std::string::npos);
   // A task file without the model's objects: the object frames' panels were dropped silently.
   task["objects"] = nlohmann::json::array();
@@ -428,6 +429,24 @@ TEST(Cli, PoseModelsFromFitToGenerate) {
     for (std::size_t t = 0; t < a.size(); ++t)
       EXPECT_NEAR(a[t], b[t], 1e-3) << column << " at " << t;
   }
+
+  // The plot shows the orientations: each hand's rotation over the phase, for the
+  // demonstrations and the motion, and triads along the motion (10 samples apart, 3 axes).
+  r = birp(dir, "plot --demos pour.csv --motion lf.csv -o pose.svg");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = read(dir / "pose.svg");
+  EXPECT_NE(svg.find("demonstrations: rotation from the start (rad) over the phase"),
+            std::string::npos);
+  EXPECT_NE(svg.find("motion: rotation from the start (rad) over the phase"), std::string::npos);
+  std::size_t x_axes = 0;
+  for (std::size_t at = svg.find("#e41a1c"); at != std::string::npos;
+       at = svg.find("#e41a1c", at + 1)) {
+    ++x_axes;
+  }
+  EXPECT_GE(x_axes, 2U * (qw.size() / 10));
+  r = birp(dir, "plot --demos pour.csv --model pour.birp -o model.svg");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("a pose model; its frames"), std::string::npos) << r.err;
 
   r = birp(dir, "generate pour.birp --task pour.task.json --mode coordinated -o x.csv");
   EXPECT_EQ(r.status, 1);
