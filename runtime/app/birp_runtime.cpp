@@ -154,6 +154,10 @@ bool configure_controller(const RuntimeOptions& o, CuriController& controller) {
       !is_ok(r.status)) {
     std::fprintf(stderr, "error: %s is not a valid model blob: %s at byte %zu (%s)\n",
                  o.model.c_str(), to_string(r.status), r.offset, r.field);
+    if (r.status == Status::DimensionMismatch && r.offset == blob::kStateOffset) {
+      std::fprintf(stderr,
+                   "this runtime runs position models: fit with birp fit --orientation off\n");
+    }
     return false;
   }
   const BlobReport report = controller.configure(blob, task_parameters(o), config, chains);

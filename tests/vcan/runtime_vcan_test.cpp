@@ -503,11 +503,11 @@ TEST_F(RuntimeOnVcan, ADriveFaultIsReportedTheOthersQuickStoppedAndTheExitNonZer
   EXPECT_EQ(entries.rows.back().at("arm_phase"), "off");
 }
 
-// Refused before any frame: a corrupt blob, a model whose coordination the follower cannot run
-// (the golden model's right arm has no relative frame, and its relative-motion cost is left out
-// by relative-frames), a cycle the bus cannot carry, an FD leader on an interface that cannot
-// carry FD frames (a second vcan with the classic MTU), a directory or a never-ending device as
-// the model.
+// Refused before any frame: a corrupt blob, a pose model, a model whose coordination the follower
+// cannot run (the golden model's right arm has no relative frame, and its relative-motion cost is
+// left out by relative-frames), a cycle the bus cannot carry, an FD leader on an interface that
+// cannot carry FD frames (a second vcan with the classic MTU), a directory or a never-ending device
+// as the model.
 TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
   const ExtraVcan classic("birpc", 16);
   ASSERT_TRUE(classic.made()) << "cannot make the classic vcan interface " << classic.name()
@@ -526,8 +526,12 @@ TEST_F(RuntimeOnVcan, RefusesBadInputWithoutSendingAFrame) {
     std::string command;
     std::string message;
   };
+  const std::string pose = std::string(BIRP_VCAN_SOURCE_DIR) + "/../golden/model_v2_pose.birp";
   const std::vector<Case> cases{
       {runtime_command(corrupt, {"--start-left 0.6,0.2,1.0"}), "is not a valid model blob"},
+      // A pose model (format 2.0): not yet run here, and the message says what to do.
+      {runtime_command(pose, {"--start-left 0.6,0.2,1.0"}),
+       "this runtime runs position models: fit with birp fit --orientation off"},
       // As fitted the right follower runs the relative-motion cost, whose frames need both
       // arms' starts and ends.
       {runtime_command(good,

@@ -133,9 +133,19 @@ TEST(PoseTaskMotion, MovesWithTheWholeScene) {
   }
 }
 
+// One small model for the tests below: fitting is the slow part.
+struct SmallPouring {
+  DemonstrationSet demos = pouring_demonstrations(4, 5);
+  std::unique_ptr<FittedPoseModel> model = fit(demos);
+};
+const SmallPouring& small_pouring() {
+  static const SmallPouring shared;
+  return shared;
+}
+
 TEST(PoseTaskMotion, DropsTheRelativeFrameForIndependentMotion) {
-  const DemonstrationSet demos = pouring_demonstrations(4, 5);
-  const auto model = fit(demos);
+  const DemonstrationSet& demos = small_pouring().demos;
+  const auto& model = small_pouring().model;
   const OfflinePoseModel& bottle = model->model.of(Arm::Right);
   const OfflinePoseModel alone = without_relative_frame(bottle);
   ASSERT_EQ(alone.chart.frames, bottle.chart.frames - 1);
@@ -156,8 +166,8 @@ TEST(PoseTaskMotion, DropsTheRelativeFrameForIndependentMotion) {
 }
 
 TEST(PoseTaskMotion, RefusesWhatItCannotDo) {
-  const DemonstrationSet demos = pouring_demonstrations(4, 5);
-  const auto model = fit(demos);
+  const DemonstrationSet& demos = small_pouring().demos;
+  const auto& model = small_pouring().model;
   Task task = mean_task(demos, pouring_layout(demos).objects);
   GeneratedPoseMotion motion;
   GenerationOptions options;
