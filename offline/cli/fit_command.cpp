@@ -46,6 +46,11 @@ void fit_and_stage(const Fit& fit, const offline::FitOptions& options, const std
   outputs.stage_bytes(output, fitted->blob);
 }
 
+// Coordination in control with orientation: generate and the runtime could not use the model.
+constexpr const char* kPositionalControl =
+    "--orientation with --coordination ctrl or all: ctrl and all are positional (a pose model "
+    "coordinates by the relative frame: none or repr)";
+
 void check_orientation_setting(const std::string& setting) {
   if (setting != "auto" && setting != "on" && setting != "off") {
     throw UsageError("--orientation: '" + setting + "' (auto, on or off)");
@@ -177,6 +182,11 @@ int fit_command(std::span<char* const> arguments) {
       offline::parse_coordination(args.value("--coordination"));
   const offline::FitOptions options = fit_options(args, coordination);
   check_orientation_setting(args.value("--orientation"));
+  const bool control_coordination =
+      coordination == offline::Coordination::Control || coordination == offline::Coordination::All;
+  if (args.value("--orientation") == "on" && control_coordination) {
+    throw UsageError(kPositionalControl);
+  }
   const offline::DemonstrationSet set = offline::read_demonstrations(args.positionals()[0]);
   const std::string frames = args.value("--frames");
   const offline::FrameLayout layout = offline::make_frame_layout(
@@ -184,6 +194,7 @@ int fit_command(std::span<char* const> arguments) {
       args.given("--right-frames") ? args.value("--right-frames") : frames,
       args.value("--relative-frames"), coordination, args.number("--sigma-repr"), set);
   const bool orientation = learns_orientation(args.value("--orientation"), set);
+  if (orientation && control_coordination) throw std::runtime_error(kPositionalControl);
   report_fit_plan(set, layout, options);
   std::cerr << "  orientation: "
             << (orientation

@@ -143,27 +143,28 @@ int generate_poses(const Arguments& args, const offline::ModelFile& file,
   offline::Task task = read_task(args, 3, true);
   const offline::GenerationOptions generation =
       generation_options(args, offline::default_mode(*model));
+  if (generation.mode == offline::GenerationMode::Coordinated ||
+      generation.mode == offline::GenerationMode::All) {
+    throw UsageError("--mode " + std::string(offline::to_string(generation.mode)) +
+                     ": coordination in control is positional; a pose model's modes are "
+                     "independent, leader-follower and synergistic (fit with --orientation off "
+                     "for the others)");
+  }
+  if (args.given("--acceleration")) {
+    throw UsageError("--acceleration: a pose model's synergistic sweeps are not accelerated");
+  }
   offline::Trajectory leader;
   if (read_leader(args, generation, 3, leader)) {
     if (leader.orientation.empty()) {
       throw std::runtime_error(args.value("--leader-trajectory") +
                                ": no orientations, and a pose model's leader needs them");
     }
-    task.start[index(generation.leader)] = leader.position.col(0);
-    task.start_orientation[index(generation.leader)] = leader.orientation.front();
   }
   offline::GeneratedPoseMotion motion;
   if (const Status s = offline::generate_pose_motion(
           *model, task, generation, args.given("--leader-trajectory") ? &leader : nullptr, motion);
       !is_ok(s)) {
-    std::string text = offline::describe_generation_failure(generation.mode, s);
-    if (generation.mode == offline::GenerationMode::Coordinated ||
-        generation.mode == offline::GenerationMode::All) {
-      text +=
-          "; coordination in control (coordinated, all) is positional: fit with "
-          "--orientation off for it";
-    }
-    throw std::runtime_error(text);
+    throw std::runtime_error(offline::describe_generation_failure(generation.mode, s));
   }
   std::cerr << "mode " << offline::to_string(generation.mode)
             << ", with orientation: " << motion.states[0].size() << " steps of " << motion.time_step
@@ -185,9 +186,10 @@ int generate_command(std::span<char* const> arguments) {
       "motion is --leader-trajectory, or generated from its fixed frames), synergistic\n"
       "(iterated to --tolerance), coordinated, all; the default follows the model. Writes\n"
       "the canonical format; --leader-csv also writes one arm as birp-leader's CSV\n"
-      "(time,x,y,z,qx,qy,qz,qw). A pose model (birp fit --orientation) generates the hands'\n"
+      "(time,x,y,z,qx,qy,qz,qw). A pose model (birp fit --orientation on) generates the hands'\n"
       "orientations too: it needs --task with the hands' orientations, its leader trajectory\n"
-      "needs orientations, and its modes are independent, leader-follower and synergistic.\n"
+      "needs orientations, and its modes are independent, leader-follower and synergistic\n"
+      "(not accelerated).\n"
       "Exit status 3 when the iteration cap stopped it.",
       {{"--task", "FILE", "task parameters (JSON, docs/demonstrations.md)"},
        {"--start-left", "X,Y[,Z]", "the left hand's start"},
@@ -216,6 +218,9 @@ int generate_command(std::span<char* const> arguments) {
   inputs.push_back({"MODEL", source});
   require_distinct_outputs(inputs, given_paths(args, {"--output", "--leader-csv"}));
   const offline::ModelFile file = offline::read_model_file(source);
+  // Checked before any work, though only the output stage uses it.
+  if (args.given("--leader-csv-arm"))
+    (void)parse_arm(args.value("--leader-csv-arm"), "--leader-csv-arm");
   if (file.poses) return generate_poses(args, file, source);
   return file.dimension == 2 ? generate<2>(args, file, source) : generate<3>(args, file, source);
 }

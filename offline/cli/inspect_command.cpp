@@ -82,11 +82,13 @@ int inspect(const offline::ModelFile& file, const std::string& source, bool comp
   }
   if (model.has_relative_model)
     print_section("relative motion", model.relative, nullptr, components);
+  if (file.poses) {
+    std::printf("birp-runtime runs position models only: this one is for birp generate\n");
+    return 0;
+  }
   const bool fits = offline::fits_runtime_capacity(model);
   std::printf("runtime default capacity (K <= %d, P <= %d): %s\n", offline::kRuntimeComponents,
               offline::kRuntimeFrames, fits ? "fits" : "EXCEEDED");
-  if (file.poses)
-    std::printf("birp-runtime runs position models only: this one is for birp generate\n");
   return 0;
 }
 

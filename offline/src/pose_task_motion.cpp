@@ -115,16 +115,10 @@ double largest_position_change(const PoseStates& a, const PoseStates& b) {
   return largest;
 }
 
-}  // namespace
-
-Status generate_pose_motion(const OfflineBimanualPoseModel& model, const Task& task,
-                            const GenerationOptions& options, const Trajectory* leader,
-                            GeneratedPoseMotion& out) {
-  if (!task.has_hand_orientation || task.dimension != 3 ||
-      options.mode == GenerationMode::Coordinated || options.mode == GenerationMode::All ||
-      (leader != nullptr && options.mode != GenerationMode::LeaderFollower)) {
-    return Status::InvalidArgument;
-  }
+// The motions of the mode, the options checked.
+Status generate_states(const OfflineBimanualPoseModel& model, const Task& task,
+                       const GenerationOptions& options, const Trajectory* leader,
+                       GeneratedPoseMotion& out) {
   const auto generator = std::make_unique<PoseGenerator>(model, task);  // large: not on the stack
   if (const Status s = generator->status(); !is_ok(s)) return s;
   out = {};
@@ -165,12 +159,33 @@ Status generate_pose_motion(const OfflineBimanualPoseModel& model, const Task& t
     }
     out.residual = std::max(largest_position_change(previous[0], states[0]),
                             largest_position_change(previous[1], states[1]));
-    if (out.residual < options.tolerance) {
+    if (out.residual <= options.tolerance) {
       out.converged = true;
       break;
     }
   }
   out.iterations = std::min(out.iterations, options.max_iterations);
+  return Status::Ok;
+}
+
+}  // namespace
+
+Status generate_pose_motion(const OfflineBimanualPoseModel& model, const Task& task,
+                            const GenerationOptions& options, const Trajectory* leader,
+                            GeneratedPoseMotion& out) {
+  if (!valid_generation_options(options) || !task.has_hand_orientation || task.dimension != 3 ||
+      options.mode == GenerationMode::Coordinated || options.mode == GenerationMode::All ||
+      (leader != nullptr && options.mode != GenerationMode::LeaderFollower)) {
+    return Status::InvalidArgument;
+  }
+  if (const Status s = generate_states(model, task, options, leader, out); !is_ok(s)) return s;
+  // From an absurd task or leader: never an output.
+  for (const PoseStates& states : out.states) {
+    for (const PoseState<double>& x : states) {
+      if (!all_finite(x)) return Status::NonFinite;
+      if (x.position.cwiseAbs().maxCoeff() > kMaxPlausiblePosition) return Status::InvalidArgument;
+    }
+  }
   return Status::Ok;
 }
 

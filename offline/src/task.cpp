@@ -152,6 +152,10 @@ Task parse_task(std::string_view text, const std::string& source) {
     }
     // Both or neither: a pose model needs the hands' start and end orientations.
     task.has_hand_orientation = j.contains("start_orientation") || j.contains("end_orientation");
+    if (task.has_hand_orientation &&
+        !(j.contains("start_orientation") && j.contains("end_orientation"))) {
+      throw std::invalid_argument(source + ": start_orientation and end_orientation come together");
+    }
     if (task.has_hand_orientation && task.dimension != 3) {
       throw std::invalid_argument(source + ": hand orientations need dimension 3");
     }

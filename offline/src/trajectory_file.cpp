@@ -21,6 +21,10 @@ void check_trajectory(const Trajectory& trajectory, const std::string& source, i
     throw std::invalid_argument(source + ": " + std::to_string(trajectory.position.cols()) +
                                 " positions for " + std::to_string(time.size()) + " times");
   }
+  if (!trajectory.orientation.empty() && trajectory.orientation.size() != time.size()) {
+    throw std::invalid_argument(source + ": " + std::to_string(trajectory.orientation.size()) +
+                                " orientations for " + std::to_string(time.size()) + " times");
+  }
   for (std::size_t t = 0; t < time.size(); ++t) {
     const std::string where = source + (first_line > 0 ? ":" : " sample ") +
                               std::to_string(t + static_cast<std::size_t>(std::max(first_line, 0)));
@@ -34,10 +38,6 @@ void check_trajectory(const Trajectory& trajectory, const std::string& source, i
         !(std::abs(trajectory.orientation[t].norm() - 1.0) <= kLeaderQuaternionTolerance)) {
       throw std::invalid_argument(where + ": orientation is not a unit quaternion");
     }
-  }
-  if (!trajectory.orientation.empty() && trajectory.orientation.size() != time.size()) {
-    throw std::invalid_argument(source + ": " + std::to_string(trajectory.orientation.size()) +
-                                " orientations for " + std::to_string(time.size()) + " times");
   }
 }
 

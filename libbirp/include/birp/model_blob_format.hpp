@@ -70,8 +70,7 @@ enum class SectionRole : std::uint8_t { LeftArm = 0, RightArm = 1, RelativeMotio
 // relative-motion section stays positions).
 enum class StateKind : std::uint8_t { Positions = 0, Poses = 1 };
 inline constexpr std::size_t kPosePositionDimension = 3;
-inline constexpr std::size_t kPoseChartDimension = 6;  // a pose section's "D": [p; u]
-inline constexpr std::size_t kQuaternionReals = 4;     // x, y, z, w (Eigen's coeffs order)
+inline constexpr std::size_t kQuaternionReals = 4;  // x, y, z, w (Eigen's coeffs order)
 inline constexpr double kQuaternionNormTolerance = 1e-4;
 
 // Reals per component: prior, phase mean, phase variance, then per frame the conditional's

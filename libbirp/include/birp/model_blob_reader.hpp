@@ -306,9 +306,8 @@ class BlobParser {
   bool base_orientation(Quaternion<S>& q) {
     const std::size_t at = in_.offset();
     for (std::size_t i = 0; i < blob::kQuaternionReals; ++i) {
-      if (!within(in_.offset(), "base orientation (unit quaternion)",
-                  q.coeffs()[static_cast<int>(i)], -1.0 - blob::kQuaternionNormTolerance,
-                  1.0 + blob::kQuaternionNormTolerance)) {
+      if (!real(in_.offset(), "base orientation (unit quaternion)",
+                q.coeffs()[static_cast<int>(i)])) {
         return false;
       }
     }

@@ -80,7 +80,7 @@ template <typename S, int D, int K, int P>
           out.f32(static_cast<float>(conditional.covariance(r, col)));
       }
       if (bases != nullptr) {
-        for (int i = 0; i < 4; ++i)
+        for (int i = 0; i < static_cast<int>(blob::kQuaternionReals); ++i)
           out.f32(static_cast<float>((*bases)[k][j].coeffs()[i]));
       }
     }

@@ -12,7 +12,8 @@
 
 namespace birp::offline {
 
-// What `birp inspect --json` prints and Python's Model.inspect() returns, as JSON text: the
+// What `birp inspect --json` prints (and Python's Model.inspect() for position models), as JSON
+// text: the
 // format, state (positions or poses), size and CRC-32, label, dimension, timing, tracking
 // parameters, each model's frames (with `components` also every component: prior, phase,
 // positions at the phase mean and their standard deviations, and for a pose model the
@@ -48,22 +49,22 @@ template <int D>
   return out;
 }
 
-// Whether the runtime's default build (kRuntimeComponents, kRuntimeFrames) holds the model.
+// Whether the runtime's default build (kRuntimeComponents, kRuntimeFrames) holds the model; never
+// for a pose model, which the runtime does not read yet.
 template <typename Model>
 [[nodiscard]] bool fits_runtime_capacity(const Model& model) {
-  std::size_t k = model.relative.components;
-  std::size_t p = model.relative.frames;
-  for (const auto& arm : model.arm) {
-    if constexpr (requires { arm.chart; }) {
-      k = std::max(k, arm.chart.components);
-      p = std::max(p, arm.chart.frames);
-    } else {
+  if constexpr (requires { model.arm[0].chart; }) {
+    return false;
+  } else {
+    std::size_t k = model.relative.components;
+    std::size_t p = model.relative.frames;
+    for (const auto& arm : model.arm) {
       k = std::max(k, arm.components);
       p = std::max(p, arm.frames);
     }
+    return k <= static_cast<std::size_t>(kRuntimeComponents) &&
+           p <= static_cast<std::size_t>(kRuntimeFrames);
   }
-  return k <= static_cast<std::size_t>(kRuntimeComponents) &&
-         p <= static_cast<std::size_t>(kRuntimeFrames);
 }
 
 }  // namespace birp::offline

@@ -46,6 +46,12 @@ struct GeneratedMotion {
   bool converged = true;  // false: stopped by max_iterations
 };
 
+// An iteration cap of at least 1, a tolerance >= 0 and an acceleration memory in range.
+[[nodiscard]] inline bool valid_generation_options(const GenerationOptions& options) {
+  return options.max_iterations >= 1 && options.tolerance >= 0.0 && options.acceleration >= 0 &&
+         options.acceleration <= kMaxGenerationAcceleration;
+}
+
 // The mode a model was fitted for: all, synergistic (relative frames), coordinated (relative-
 // motion model) or independent.
 template <int D>
@@ -249,10 +255,7 @@ template <int D>
                                      const OfflineTask<D>& task, const GenerationOptions& options,
                                      const std::vector<Vec<double, 2 * D>>& leader,
                                      GeneratedMotion<D>& out) {
-  if (options.max_iterations < 1 || !(options.tolerance >= 0.0) || options.acceleration < 0 ||
-      options.acceleration > kMaxGenerationAcceleration) {
-    return Status::InvalidArgument;
-  }
+  if (!valid_generation_options(options)) return Status::InvalidArgument;
   if (const Status s = generator.begin(model, task); !is_ok(s)) return s;
   out = {};
   out.time_step = model.timing.time_step;

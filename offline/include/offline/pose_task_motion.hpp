@@ -49,8 +49,10 @@ struct GeneratedPoseMotion {
 //                   from old right, new right from new left) until the largest position change
 //                   is below options.tolerance (no acceleration: options.acceleration is not
 //                   used).
-// Coordination in control (coordinated, all) is positional only and refused here, as is a task
-// without the hands' orientations: InvalidArgument. The libbirp calls' statuses otherwise.
+// Coordination in control (coordinated, all) is positional only and refused here, as are a task
+// without the hands' orientations, options valid_generation_options refuses and, never an
+// output, a motion beyond kMaxPlausiblePosition (InvalidArgument) or a non-finite one
+// (NonFinite). The libbirp calls' statuses otherwise.
 [[nodiscard]] Status generate_pose_motion(const OfflineBimanualPoseModel& model, const Task& task,
                                           const GenerationOptions& options,
                                           const Trajectory* leader, GeneratedPoseMotion& out);

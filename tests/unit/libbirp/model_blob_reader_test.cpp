@@ -355,12 +355,20 @@ TEST(ModelBlobReader, RefusesBadBaseOrientations) {
   EXPECT_NEAR(model.arm[0].base[0][0].norm(), 1.0, 1e-12);
 }
 
+// Cut anywhere in its sections, with the total size and checksum made to match (so that the
+// section checks, not the header's, see it): refused inside a section, mostly as one too long
+// for the blob (at a cut between sections the next header is read from the checksum).
 TEST(ModelBlobReader, RefusesEveryTruncatedPoseBlob) {
   const Bytes golden_blob = read_file(golden("model_v2_pose.birp"));
   PoseModel3 model;
-  for (std::size_t n = 0; n < golden_blob.size(); ++n) {
-    const Bytes cut(golden_blob.begin(), golden_blob.begin() + static_cast<std::ptrdiff_t>(n));
-    EXPECT_NE(read_model_blob(cut, model).status, Status::Ok) << n;
+  for (std::size_t n = blob::kHeaderSize; n + blob::kChecksumSize < golden_blob.size(); n += 3) {
+    Bytes cut(golden_blob.begin(), golden_blob.begin() + static_cast<std::ptrdiff_t>(n));
+    cut.resize(n + blob::kChecksumSize);
+    put_u32(cut, blob::kTotalSizeOffset, static_cast<std::uint32_t>(cut.size()));
+    fix_checksum(cut);
+    const BlobReport report = read_model_blob(cut, model);
+    EXPECT_NE(report.status, Status::Ok) << n;
+    EXPECT_GE(report.section, 0) << n << ": " << report.field;
   }
 }
 

@@ -449,10 +449,16 @@ TEST(Cli, PoseModelsFromFitToGenerate) {
   EXPECT_NE(r.err.find("a pose model; its frames"), std::string::npos) << r.err;
 
   r = birp(dir, "generate pour.birp --task pour.task.json --mode coordinated -o x.csv");
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("coordination in control (coordinated, all) is positional"),
-            std::string::npos)
-      << r.err;
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("coordination in control is positional"), std::string::npos) << r.err;
+  r = birp(dir, "generate pour.birp --task pour.task.json --acceleration 2 -o x.csv");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("not accelerated"), std::string::npos) << r.err;
+  r = birp(dir, "generate pour.birp --task pour.task.json --leader-csv-arm middle -o x.csv");
+  EXPECT_EQ(r.status, 2);
+  r = birp(dir, "fit pour.csv -o x.birp --orientation on --coordination all");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("ctrl and all are positional"), std::string::npos) << r.err;
   r = birp(dir,
            "generate pour.birp --start-left 0.6,0.2,1 --start-right 0.6,-0.2,1 "
            "--end-left 0.8,0,1 --end-right 0.8,-0.1,1.1 -o x.csv");
@@ -499,7 +505,16 @@ TEST(Cli, TheRealTakeWithOrientationForAMovedBox) {
   std::ofstream(dir / "moved.task.json") << task.dump();
   r = birp(dir, "generate take.birp --task moved.task.json -o moved.csv");
   ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(birp(dir, "generate take.birp --task take.task.json -o unmoved.csv").status, 0);
   const std::string motion = read(dir / "moved.csv");
+  // Moving the box moves the hands (by more than 1 cm somewhere): the box frame is used.
+  const std::vector<double> moved_x = csv_column(motion, "left_x");
+  const std::vector<double> unmoved_x = csv_column(read(dir / "unmoved.csv"), "left_x");
+  ASSERT_EQ(moved_x.size(), unmoved_x.size());
+  double largest_change = 0.0;
+  for (std::size_t t = 0; t < moved_x.size(); ++t)
+    largest_change = std::max(largest_change, std::abs(moved_x[t] - unmoved_x[t]));
+  EXPECT_GT(largest_change, 0.01);
   const std::vector<double> qw = csv_column(motion, "left_qw");
   const std::vector<double> qx = csv_column(motion, "left_qx");
   ASSERT_EQ(qw.size(), 100U);

@@ -127,6 +127,8 @@ TEST(PoseTaskMotion, MovesWithTheWholeScene) {
                    format_error(position_error));
     RecordProperty(std::string("orientation_error_rad_") + to_string(mode),
                    format_error(orientation_error));
+    EXPECT_TRUE(motion.converged);
+    EXPECT_TRUE(moved.converged);
     // And the motion does go somewhere: the bottle hand tilts by more than a radian.
     const auto& bottle = motion.states[1];
     EXPECT_GT(log_at<double>(bottle.front().orientation, bottle.back().orientation).norm(), 1.0);
@@ -165,6 +167,22 @@ TEST(PoseTaskMotion, DropsTheRelativeFrameForIndependentMotion) {
   EXPECT_EQ(frames[2].position, task.objects[0].position);
 }
 
+// The synergistic sweeps stop at the cap, and say so.
+TEST(PoseTaskMotion, StopsAtTheIterationCap) {
+  const DemonstrationSet& demos = small_pouring().demos;
+  const Task task = mean_task(demos, pouring_layout(demos).objects);
+  GenerationOptions options;
+  options.mode = GenerationMode::Synergistic;
+  options.max_iterations = 1;
+  options.tolerance = 0.0;
+  GeneratedPoseMotion motion;
+  ASSERT_EQ(generate_pose_motion(small_pouring().model->model, task, options, nullptr, motion),
+            Status::Ok);
+  EXPECT_EQ(motion.iterations, 1);
+  EXPECT_FALSE(motion.converged);
+  EXPECT_GT(motion.residual, 0.0);
+}
+
 TEST(PoseTaskMotion, RefusesWhatItCannotDo) {
   const DemonstrationSet& demos = small_pouring().demos;
   const auto& model = small_pouring().model;
@@ -176,7 +194,26 @@ TEST(PoseTaskMotion, RefusesWhatItCannotDo) {
     EXPECT_EQ(generate_pose_motion(model->model, task, options, nullptr, motion),
               Status::InvalidArgument);
   }
+  // A leader is given in leader-follower mode only; options as the position modes check them.
+  Trajectory leader;
+  leader.time = {0.0, 1.0};
+  leader.position = Eigen::MatrixXd::Zero(3, 2);
+  leader.orientation.assign(2, Quaterniond::Identity());
+  options.mode = GenerationMode::Synergistic;
+  EXPECT_EQ(generate_pose_motion(model->model, task, options, &leader, motion),
+            Status::InvalidArgument);
+  options.max_iterations = 0;
+  EXPECT_EQ(generate_pose_motion(model->model, task, options, nullptr, motion),
+            Status::InvalidArgument);
+  options.max_iterations = 1;
+  options.tolerance = -1.0;
+  EXPECT_EQ(generate_pose_motion(model->model, task, options, nullptr, motion),
+            Status::InvalidArgument);
+  options = {};
   options.mode = GenerationMode::Independent;
+  Task far = task;  // refused on the way (the products) or at the end (kMaxPlausiblePosition)
+  far.objects[0].position.x() += 5e3;
+  EXPECT_NE(generate_pose_motion(model->model, far, options, nullptr, motion), Status::Ok);
   Task no_object = task;
   no_object.objects.clear();
   EXPECT_EQ(generate_pose_motion(model->model, no_object, options, nullptr, motion),

@@ -47,6 +47,47 @@ TEST(TaskFile, ReadsWhatItWrites) {
 
 // The dimension as a float was truncated (2.5 read as 2, silently), and one beyond int's range
 // was undefined behaviour (UBSan: "outside the range of representable values of type 'int'").
+const std::string kPoses =
+    R"({"dimension": 3, "start": {"left": [0.6, 0.2, 1], "right": [0.6, -0.2, 1]},
+        "end": {"left": [0.8, 0, 1], "right": [0.8, -0.1, 1.1]},
+        "start_orientation": {"left": [0, 0, 0.6, 0.8], "right": [0, 0, 0, 1]},
+        "end_orientation": {"left": [0, 0, 0, -1], "right": [0.6, 0, 0, 0.8]}})";
+
+// The hands' orientations of a pose model's task: read, written back, and refused when only one
+// of the two is given, not unit, or for a 2-D task.
+TEST(TaskFile, HandOrientationsComeTogether) {
+  const Task task = parse_task(kPoses, "t.json");
+  ASSERT_TRUE(task.has_hand_orientation);
+  EXPECT_TRUE(task.start_orientation[0].isApprox(Eigen::Quaterniond(0.8, 0, 0, 0.6)));
+  EXPECT_TRUE(task.end_orientation[1].isApprox(Eigen::Quaterniond(0.8, 0.6, 0, 0)));
+  const Task again = parse_task(task_json(task), "again.json");
+  ASSERT_TRUE(again.has_hand_orientation);
+  for (std::size_t h = 0; h < 2; ++h) {
+    EXPECT_TRUE(again.start_orientation[h].isApprox(task.start_orientation[h]));
+    EXPECT_TRUE(again.end_orientation[h].isApprox(task.end_orientation[h]));
+  }
+  EXPECT_FALSE(parse_task(kPlanar, "t.json").has_hand_orientation);
+  EXPECT_EQ(task_json(parse_task(kPlanar, "t.json")).find("orientation"), std::string::npos);
+
+  std::string one = kPoses;
+  one.erase(one.rfind(',', one.find(R"("end_orientation")")));
+  one += "}";
+  EXPECT_NE(error_of(one).find("start_orientation and end_orientation come together"),
+            std::string::npos)
+      << error_of(one);
+  std::string stretched = kPoses;
+  stretched.replace(stretched.find("0, 0, 0.6, 0.8"), 14, "0, 0, 0.6, 0.9");
+  EXPECT_NE(error_of(stretched).find("start_orientation.left is not a unit quaternion"),
+            std::string::npos)
+      << error_of(stretched);
+  std::string planar = kPlanar;
+  planar.insert(planar.rfind('}'),
+                R"(, "start_orientation": {"left": [0, 0, 0, 1], "right": [0, 0, 0, 1]},
+                   "end_orientation": {"left": [0, 0, 0, 1], "right": [0, 0, 0, 1]})");
+  EXPECT_NE(error_of(planar).find("hand orientations need dimension 3"), std::string::npos)
+      << error_of(planar);
+}
+
 TEST(TaskFile, TheDimensionIsAnIntegerInRange) {
   for (const std::string bad : {"2.5", "3e200", "0", "17", "-1", "\"2\"", "true", "[2]",
                                 "33333333333333333333333333333333333333333"}) {
