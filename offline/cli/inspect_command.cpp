@@ -74,11 +74,7 @@ int inspect(const offline::ModelFile& file, const std::string& source, bool comp
               model.tracking.max_precision);
   const char* names[] = {"left arm", "right arm"};
   for (std::size_t h = 0; h < 2; ++h) {
-    if constexpr (requires { model.arm[h].chart; }) {
-      print_section(names[h], model.arm[h].chart, &model.arm[h].base, components);
-    } else {
-      print_section(names[h], model.arm[h], nullptr, components);
-    }
+    print_section(names[h], arm_chart(model, h), arm_bases(model, h), components);
   }
   if (model.has_relative_model)
     print_section("relative motion", model.relative, nullptr, components);

@@ -70,11 +70,7 @@ std::string model_summary_json(const ModelFile& file, const Model& model, bool c
                      {"fits_runtime_capacity", fits_runtime_capacity(model)}};
   const char* names[] = {"left", "right"};
   for (std::size_t h = 0; h < 2; ++h) {
-    if constexpr (requires { model.arm[h].chart; }) {
-      out[names[h]] = section(model.arm[h].chart, &model.arm[h].base, components);
-    } else {
-      out[names[h]] = section(model.arm[h], nullptr, components);
-    }
+    out[names[h]] = section(arm_chart(model, h), arm_bases(model, h), components);
   }
   if (model.has_relative_model) out["relative"] = section(model.relative, nullptr, components);
   return out.dump();

@@ -12,6 +12,14 @@ namespace birp::offline {
 namespace {
 const std::vector<std::string> kLeaderColumns{"time", "x", "y", "z", "qx", "qy", "qz", "qw"};
 constexpr double kLeaderQuaternionTolerance = 1e-3;  // a CSV's printed digits
+
+// The model's grid from the trajectory's first instant: t dt for t < samples.
+std::vector<double> grid_times(const Trajectory& trajectory, double dt, int samples) {
+  std::vector<double> query(static_cast<std::size_t>(samples));
+  for (int t = 0; t < samples; ++t)
+    query[static_cast<std::size_t>(t)] = trajectory.time.front() + t * dt;
+  return query;
+}
 }  // namespace
 
 void check_trajectory(const Trajectory& trajectory, const std::string& source, int first_line) {
@@ -97,9 +105,7 @@ void stage_leader_csv(const Trajectory& trajectory, const std::filesystem::path&
 }
 
 Eigen::MatrixXd leader_states(const Trajectory& trajectory, double dt, int samples) {
-  std::vector<double> query(static_cast<std::size_t>(samples));
-  for (int t = 0; t < samples; ++t)
-    query[static_cast<std::size_t>(t)] = trajectory.time.front() + t * dt;
+  const std::vector<double> query = grid_times(trajectory, dt, samples);
   return states_from_positions(interpolate_positions(trajectory.time, trajectory.position, query),
                                dt);
 }
@@ -110,9 +116,7 @@ std::vector<PoseState<double>> leader_pose_states(const Trajectory& trajectory, 
     throw std::invalid_argument(
         "the leader's trajectory has no orientations (a pose model needs them)");
   }
-  std::vector<double> query(static_cast<std::size_t>(samples));
-  for (int t = 0; t < samples; ++t)
-    query[static_cast<std::size_t>(t)] = trajectory.time.front() + t * dt;
+  const std::vector<double> query = grid_times(trajectory, dt, samples);
   const Eigen::MatrixXd states = leader_states(trajectory, dt, samples);
   const std::vector<Eigen::Quaterniond> q =
       interpolate_orientations(trajectory.time, trajectory.orientation, query);

@@ -86,11 +86,7 @@ void model_from_json(const nlohmann::json& j, Model& out) {
   const auto& sections = j.at("sections");
   out.has_relative_model = sections.size() == 3;
   for (std::size_t s = 0; s < sections.size() && s < 2; ++s) {
-    if constexpr (requires { out.arm[s].chart; }) {
-      section_from_json(sections[s], out.arm[s].chart, &out.arm[s].base);
-    } else {
-      section_from_json(sections[s], out.arm[s], nullptr);
-    }
+    section_from_json(sections[s], arm_chart(out, s), arm_bases(out, s));
   }
   if (out.has_relative_model) section_from_json(sections[2], out.relative, nullptr);
 }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <type_traits>
+
 #include <birp/bimanual_model.hpp>
 #include <birp/pose_model.hpp>
 
@@ -24,5 +26,29 @@ struct BimanualPoseModel {
   [[nodiscard]] const Pose& of(Arm a) const { return arm[index(a)]; }
   [[nodiscard]] Pose& of(Arm a) { return arm[index(a)]; }
 };
+
+template <typename Model>
+inline constexpr bool is_pose_model = false;
+template <typename S, int K, int P>
+inline constexpr bool is_pose_model<BimanualPoseModel<S, K, P>> = true;
+
+// Hand h's phase model (a pose model's chart) and base orientations (nullptr for a position
+// model): for the code that reads or writes both kinds of model alike. Model may be const.
+template <typename Model>
+[[nodiscard]] auto& arm_chart(Model& model, std::size_t h) {
+  if constexpr (is_pose_model<std::remove_const_t<Model>>) {
+    return model.arm[h].chart;
+  } else {
+    return model.arm[h];
+  }
+}
+template <typename Model>
+[[nodiscard]] auto arm_bases(Model& model, std::size_t h) {
+  if constexpr (is_pose_model<std::remove_const_t<Model>>) {
+    return &model.arm[h].base;
+  } else {
+    return nullptr;
+  }
+}
 
 }  // namespace birp

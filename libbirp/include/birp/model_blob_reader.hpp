@@ -2,6 +2,8 @@
 
 #include <cstring>
 #include <span>
+#include <type_traits>
+#include <utility>
 
 #include <birp/bimanual_model.hpp>
 #include <birp/bimanual_pose_model.hpp>
@@ -24,34 +26,15 @@ struct BlobReport {
 
 namespace detail {
 
-// How the parser fills either model: a position model's arms are phase models at its D, a pose
-// model's arms are charts at D = 6 with a base orientation per component and frame.
-template <typename Model>
-struct BlobTarget;
-
-template <typename S, int D, int K, int P>
-struct BlobTarget<BimanualModel<S, D, K, P>> {
-  static constexpr int kDimension = D;
-  static constexpr bool kPoses = false;
-  using Bases = std::array<std::array<Quaternion<S>, kSlots<P>>, kSlots<K>>;
-  static auto& chart(BimanualModel<S, D, K, P>& m, std::size_t arm) { return m.arm[arm]; }
-  static Bases* bases(BimanualModel<S, D, K, P>&, std::size_t) { return nullptr; }
-};
-
-template <typename S, int K, int P>
-struct BlobTarget<BimanualPoseModel<S, K, P>> {
-  static constexpr int kDimension = static_cast<int>(blob::kPosePositionDimension);
-  static constexpr bool kPoses = true;
-  using Bases = typename PoseModel<S, K, P>::Bases;
-  static auto& chart(BimanualPoseModel<S, K, P>& m, std::size_t arm) { return m.arm[arm].chart; }
-  static Bases* bases(BimanualPoseModel<S, K, P>& m, std::size_t arm) { return &m.arm[arm].base; }
-};
-
 template <typename S, int K, int P, typename Model>
 class BlobParser {
  public:
-  using Target = BlobTarget<Model>;
-  static constexpr int D = Target::kDimension;
+  // A position model's arms are phase models at its D, a pose model's charts at D = 6 with a
+  // base orientation per component and frame (its D byte says 3).
+  static constexpr bool kPoses = is_pose_model<Model>;
+  using Chart = std::remove_reference_t<decltype(arm_chart(std::declval<Model&>(), 0))>;
+  static constexpr int D =
+      kPoses ? static_cast<int>(blob::kPosePositionDimension) : Chart::kDimension;
 
   BlobParser(std::span<const std::byte> blob, Model& out) : blob_(blob), in_(blob), out_(out) {}
 
@@ -59,8 +42,8 @@ class BlobParser {
     if (!header()) return report_;
     for (std::size_t s = 0; s < sections_; ++s) {
       section_ = static_cast<int>(s);
-      const bool ok = s < 2 ? section(Target::chart(out_, s), Target::bases(out_, s))
-                            : section(out_.relative, nullptr);
+      const bool ok =
+          s < 2 ? section(arm_chart(out_, s), arm_bases(out_, s)) : section(out_.relative, nullptr);
       if (!ok) return report_;
     }
     section_ = -1;
@@ -116,10 +99,10 @@ class BlobParser {
     if (state > static_cast<std::uint8_t>(blob::StateKind::Poses)) {
       return fail(Status::InvalidArgument, blob::kStateOffset, "state (0 positions, 1 poses)");
     }
-    if ((state == static_cast<std::uint8_t>(blob::StateKind::Poses)) != Target::kPoses) {
+    if ((state == static_cast<std::uint8_t>(blob::StateKind::Poses)) != kPoses) {
       return fail(Status::DimensionMismatch, blob::kStateOffset,
-                  Target::kPoses ? "state (a position model: this reader reads poses)"
-                                 : "state (a pose model: this reader reads positions)");
+                  kPoses ? "state (a position model: this reader reads poses)"
+                         : "state (a pose model: this reader reads positions)");
     }
     if (dimension != D) return fail(Status::DimensionMismatch, blob::kDimensionOffset, "dimension");
     if (real_size != blob::kRealSize) {
@@ -184,7 +167,7 @@ class BlobParser {
     return true;
   }
 
-  using Bases = typename Target::Bases;
+  using Bases = typename PoseModel<S, K, P>::Bases;
 
   // Section section_ into `model`; an arm section of a pose model also fills `bases`.
   template <int Ds>

@@ -122,13 +122,11 @@ template <typename Model>
     w.u8_at(blob::kLabelOffset + i, static_cast<std::uint8_t>(model.label[i]));
   for (const Arm arm : {Arm::Left, Arm::Right}) {
     const auto role = arm == Arm::Left ? blob::SectionRole::LeftArm : blob::SectionRole::RightArm;
-    Status s = Status::Ok;
-    if constexpr (requires { model.of(arm).chart; }) {
-      s = write_section(model.of(arm).chart, role, &model.of(arm).base, w);
-    } else {
-      s = write_section(model.of(arm), role, nullptr, w);
+    if (const Status s =
+            write_section(arm_chart(model, index(arm)), role, arm_bases(model, index(arm)), w);
+        !is_ok(s)) {
+      return s;
     }
-    if (!is_ok(s)) return s;
   }
   if (model.has_relative_model) {
     if (const Status s =

@@ -53,7 +53,7 @@ template <int D>
 // for a pose model, which the runtime does not read yet.
 template <typename Model>
 [[nodiscard]] bool fits_runtime_capacity(const Model& model) {
-  if constexpr (requires { model.arm[0].chart; }) {
+  if constexpr (is_pose_model<Model>) {
     return false;
   } else {
     std::size_t k = model.relative.components;
