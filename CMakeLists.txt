@@ -28,6 +28,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(BirpWarnings)
 include(BirpSanitizers)
+include(BirpPrecompiledHeaders)
 
 # Eigen is header-only; cross builds use the host's copy (see docs/cross-compiling.md).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -42,6 +42,7 @@ add_library(birp_offline STATIC
 target_include_directories(birp_offline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(birp_offline PUBLIC birp::birp PRIVATE nlohmann_json::nlohmann_json
                                           birp_warnings)
+birp_precompile_headers(birp_offline)
 
 # The executable is bin/birp; the target has another name because libbirp's library is `birp`.
 add_executable(birp_cli
@@ -65,4 +66,5 @@ add_executable(birp_cli
   cli/sweep_command.cpp
   cli/synth_command.cpp)
 target_link_libraries(birp_cli PRIVATE birp_offline birp_cli11 nlohmann_json::nlohmann_json birp_warnings)
+birp_precompile_headers(birp_cli)
 set_target_properties(birp_cli PROPERTIES OUTPUT_NAME birp)

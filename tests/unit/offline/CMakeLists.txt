@@ -3,6 +3,7 @@ list(REMOVE_ITEM OFFLINE_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cpp)
 add_executable(offline_tests ${OFFLINE_TEST_SOURCES})
 target_link_libraries(offline_tests PRIVATE birp_offline birp_test_support GTest::gtest_main
                                             nlohmann_json::nlohmann_json birp_warnings)
+birp_precompile_headers(offline_tests <gtest/gtest.h>)
 target_compile_definitions(offline_tests PRIVATE
   BIRP_SHARED_DIR="${BIRP_SHARED_DIR}"
   BIRP_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
@@ -17,6 +18,7 @@ list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " birp_cli_launcher)
 add_executable(offline_cli_tests cli_test.cpp)
 target_link_libraries(offline_cli_tests PRIVATE birp_offline birp_test_support GTest::gtest_main
                                                 birp_warnings)
+birp_precompile_headers(offline_cli_tests <gtest/gtest.h>)
 target_compile_definitions(offline_cli_tests PRIVATE
   BIRP_SHARED_DIR="${BIRP_SHARED_DIR}"
   BIRP_CLI="$<TARGET_FILE:birp_cli>"

@@ -2,6 +2,7 @@ file(GLOB RUNTIME_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_t
 add_executable(runtime_tests ${RUNTIME_TEST_SOURCES})
 target_link_libraries(runtime_tests PRIVATE birp_runtime_loop birp_runtime_options birp_test_support
                                             GTest::gtest_main birp_warnings)
+birp_precompile_headers(runtime_tests <gtest/gtest.h>)
 # The program runs through the emulator in a cross build (empty natively).
 list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " birp_runtime_launcher)
 target_compile_definitions(runtime_tests PRIVATE
