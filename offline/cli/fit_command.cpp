@@ -46,32 +46,6 @@ void fit_and_stage(const Fit& fit, const offline::FitOptions& options, const std
   outputs.stage_bytes(output, fitted->blob);
 }
 
-// Coordination in control with orientation: generate and the runtime could not use the model.
-constexpr const char* kPositionalControl =
-    "--orientation with --coordination ctrl or all: ctrl and all are positional (a pose model "
-    "coordinates by the relative frame: none or repr)";
-
-void check_orientation_setting(const std::string& setting) {
-  if (setting != "auto" && setting != "on" && setting != "off") {
-    throw UsageError("--orientation: '" + setting + "' (auto, on or off)");
-  }
-}
-
-// Whether to learn the hands' orientations: --orientation on, off, or auto (on when the
-// demonstrations are 3-D and carry quaternions).
-// `setting` was checked by check_orientation_setting.
-bool learns_orientation(const std::string& setting, const offline::DemonstrationSet& set) {
-  const bool available = set.dimension == 3 && set.has_orientation;
-  if (setting == "auto") return available;
-  if (setting == "off") return false;
-  if (!available) {
-    throw std::runtime_error(
-        "--orientation on: the demonstrations carry no hand orientations (3-D with quaternions "
-        "needed)");
-  }
-  return true;
-}
-
 // The EM and tracking settings, checked before any file is read.
 offline::FitOptions fit_options(const Arguments& args, offline::Coordination coordination) {
   offline::FitOptions options;
@@ -181,11 +155,12 @@ int fit_command(std::span<char* const> arguments) {
   const offline::Coordination coordination =
       offline::parse_coordination(args.value("--coordination"));
   const offline::FitOptions options = fit_options(args, coordination);
-  check_orientation_setting(args.value("--orientation"));
-  const bool control_coordination =
-      coordination == offline::Coordination::Control || coordination == offline::Coordination::All;
-  if (args.value("--orientation") == "on" && control_coordination) {
-    throw UsageError(kPositionalControl);
+  offline::OrientationSetting orientation_setting{};
+  try {
+    orientation_setting = offline::parse_orientation_setting(args.value("--orientation"));
+    offline::check_orientation_setting(orientation_setting, coordination);
+  } catch (const offline::InvalidSetting& e) {
+    throw UsageError(std::string("--") + e.what());
   }
   const offline::DemonstrationSet set = offline::read_demonstrations(args.positionals()[0]);
   const std::string frames = args.value("--frames");
@@ -193,8 +168,12 @@ int fit_command(std::span<char* const> arguments) {
       args.given("--left-frames") ? args.value("--left-frames") : frames,
       args.given("--right-frames") ? args.value("--right-frames") : frames,
       args.value("--relative-frames"), coordination, args.number("--sigma-repr"), set);
-  const bool orientation = learns_orientation(args.value("--orientation"), set);
-  if (orientation && control_coordination) throw std::runtime_error(kPositionalControl);
+  bool orientation = false;
+  try {
+    orientation = offline::learns_orientation(orientation_setting, coordination, set);
+  } catch (const offline::InvalidSetting& e) {
+    throw std::runtime_error(std::string("--") + e.what());  // the data's, not the usage's
+  }
   report_fit_plan(set, layout, options);
   std::cerr << "  orientation: "
             << (orientation

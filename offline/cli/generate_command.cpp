@@ -143,12 +143,8 @@ int generate_poses(const Arguments& args, const offline::ModelFile& file,
   offline::Task task = read_task(args, 3, true);
   const offline::GenerationOptions generation =
       generation_options(args, offline::default_mode(*model));
-  if (generation.mode == offline::GenerationMode::Coordinated ||
-      generation.mode == offline::GenerationMode::All) {
-    throw UsageError("--mode " + std::string(offline::to_string(generation.mode)) +
-                     ": coordination in control is positional; a pose model's modes are "
-                     "independent, leader-follower and synergistic (fit with --orientation off "
-                     "for the others)");
+  if (const char* refusal = offline::pose_mode_refusal(generation.mode); refusal != nullptr) {
+    throw UsageError("--mode " + std::string(offline::to_string(generation.mode)) + ": " + refusal);
   }
   if (args.given("--acceleration")) {
     throw UsageError("--acceleration: a pose model's synergistic sweeps are not accelerated");

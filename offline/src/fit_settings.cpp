@@ -33,6 +33,49 @@ void check_fit_options(const FitOptions& options, double sigma_repr) {
   require(sigma_repr > 0.0 && sigma_repr <= blob::kMaxWeight, "sigma-repr", "in (0, 1e6]");
 }
 
+OrientationSetting parse_orientation_setting(const std::string& name) {
+  if (name == "auto") return OrientationSetting::Auto;
+  if (name == "on") return OrientationSetting::On;
+  if (name == "off") return OrientationSetting::Off;
+  throw InvalidSetting("orientation", "auto, on or off, not '" + name + "'");
+}
+
+namespace {
+
+bool coordinates_in_control(Coordination coordination) {
+  return coordination == Coordination::Control || coordination == Coordination::All;
+}
+
+// What generate and the runtime could not use.
+void refuse_pose_model_in_control(Coordination coordination) {
+  if (coordinates_in_control(coordination)) {
+    throw InvalidSetting("orientation",
+                         "off with coordination ctrl or all: ctrl and all are positional (a pose "
+                         "model coordinates by the relative frame: none or repr)");
+  }
+}
+
+}  // namespace
+
+void check_orientation_setting(OrientationSetting setting, Coordination coordination) {
+  if (setting == OrientationSetting::On) refuse_pose_model_in_control(coordination);
+}
+
+bool learns_orientation(OrientationSetting setting, Coordination coordination,
+                        const DemonstrationSet& set) {
+  const bool available = set.dimension == 3 && set.has_orientation;
+  if (setting == OrientationSetting::Off || (setting == OrientationSetting::Auto && !available)) {
+    return false;
+  }
+  if (!available) {
+    throw InvalidSetting("orientation",
+                         "off or auto: the demonstrations carry no hand orientations (3-D with "
+                         "quaternions needed)");
+  }
+  refuse_pose_model_in_control(coordination);
+  return true;
+}
+
 std::string default_fit_label(Coordination coordination, int components) {
   return std::string("birp fit ") + to_string(coordination) + " K=" + std::to_string(components);
 }

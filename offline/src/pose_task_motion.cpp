@@ -170,11 +170,17 @@ Status generate_states(const OfflineBimanualPoseModel& model, const Task& task,
 
 }  // namespace
 
+const char* pose_mode_refusal(GenerationMode mode) {
+  if (mode != GenerationMode::Coordinated && mode != GenerationMode::All) return nullptr;
+  return "coordination in control is positional; a pose model's modes are independent, "
+         "leader-follower and synergistic (fit with orientation off for the others)";
+}
+
 Status generate_pose_motion(const OfflineBimanualPoseModel& model, const Task& task,
                             const GenerationOptions& options, const Trajectory* leader,
                             GeneratedPoseMotion& out) {
   if (!valid_generation_options(options) || !task.has_hand_orientation || task.dimension != 3 ||
-      options.mode == GenerationMode::Coordinated || options.mode == GenerationMode::All ||
+      pose_mode_refusal(options.mode) != nullptr ||
       (leader != nullptr && options.mode != GenerationMode::LeaderFollower)) {
     return Status::InvalidArgument;
   }

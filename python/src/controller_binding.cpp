@@ -64,6 +64,11 @@ class PyController {
                const std::array<double, 3>& torso, const std::string& tool)
       : controller_(std::make_unique<CuriController>()) {
     if (model.dimension() != 3) throw py::value_error("the controller takes 3-D models");
+    if (model.poses()) {
+      throw py::value_error(
+          "the controller runs position models, as birp-runtime does: fit with "
+          "orientation='off' (a pose model is for birp.generate)");
+    }
     runtime::ControllerConfig<double, curi::kArmJoints> config = runtime::curi_default_config();
     if (mode == "leader-follower") {
       config.mode = runtime::ControlMode::LeaderFollower;

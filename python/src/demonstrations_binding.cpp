@@ -18,13 +18,6 @@ using offline::DemonstrationSet;
 
 namespace {
 
-py::array_t<double> quaternion_rows(const std::vector<Eigen::Quaterniond>& q) {
-  Eigen::MatrixXd columns(4, static_cast<Eigen::Index>(q.size()));
-  for (std::size_t i = 0; i < q.size(); ++i)
-    columns.col(static_cast<Eigen::Index>(i)) = q[i].coeffs();  // x, y, z, w
-  return rows_of(columns);
-}
-
 BodyTrack track_from(const py::dict& demo, const std::string& key,
                      const std::string& orientation_key, const std::string& name, int dimension,
                      Eigen::Index samples) {
@@ -35,10 +28,8 @@ BodyTrack track_from(const py::dict& demo, const std::string& key,
                           " samples, time has " + std::to_string(samples));
   }
   if (demo.contains(orientation_key)) {
-    const Eigen::MatrixXd q =
-        columns_from(demo[orientation_key.c_str()], name + " orientation", 4, samples);
-    for (Eigen::Index i = 0; i < q.cols(); ++i)
-      track.orientation.emplace_back(q(3, i), q(0, i), q(1, i), q(2, i));
+    track.orientation =
+        quaternions_from(demo[orientation_key.c_str()], name + " orientation", samples);
   }
   return track;
 }

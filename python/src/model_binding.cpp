@@ -20,7 +20,11 @@ namespace py = pybind11;
 ModelHandle model_from_bytes(std::vector<std::byte> bytes, const std::string& source) {
   ModelHandle handle;
   handle.file = offline::parse_model_file(std::move(bytes), source);
-  if (handle.file.dimension == 2) {
+  if (handle.file.poses) {
+    auto model = std::make_shared<offline::OfflineBimanualPoseModel>();
+    offline::load_model(handle.file, source, *model);
+    handle.model = std::shared_ptr<const offline::OfflineBimanualPoseModel>(std::move(model));
+  } else if (handle.file.dimension == 2) {
     handle.model = std::make_shared<const offline::OfflineModel<2>>(
         offline::load_model<2>(handle.file, source));
   } else {
@@ -52,20 +56,27 @@ std::string python_name(std::string setting) {
   return setting;
 }
 
-template <int D>
+// One fit (fit_validated_model<D> or fit_validated_pose_model, as `birp fit` runs them) into a
+// handle; a refusal raises birp.Error with the fit's own message.
+// A setting refused, as Python spells its keyword: "max_iterations must be >= 1".
+py::value_error value_error(const offline::InvalidSetting& e) {
+  return py::value_error(python_name(e.setting) + std::string(e.what()).substr(e.setting.size()));
+}
+
+template <typename Model, typename Fit>
 ModelHandle fit_as(const offline::DemonstrationSet& set, const offline::FrameLayout& layout,
-                   const offline::FitOptions& options) {
-  offline::FittedModel<D> fitted;
-  if (const Status s = offline::fit_validated_model<D>(set, layout, options, fitted); !is_ok(s)) {
-    const std::string message = offline::describe_fit_failure(s, fitted.validation);
-    if (!is_ok(fitted.validation.status)) throw StatusError(fitted.validation, message);
+                   const offline::FitOptions& options, Fit fit_validated) {
+  auto fitted = std::make_unique<offline::Fitted<Model>>();  // a pose model is large
+  if (const Status s = fit_validated(set, layout, options, *fitted); !is_ok(s)) {
+    const std::string message = offline::describe_fit_failure(s, fitted->validation);
+    if (!is_ok(fitted->validation.status)) throw StatusError(fitted->validation, message);
     throw StatusError(s, message);
   }
   ModelHandle handle;
-  handle.file = {std::move(fitted.blob), D};
-  handle.model = std::make_shared<const offline::OfflineModel<D>>(std::move(fitted.model));
+  handle.file = offline::parse_model_file(std::move(fitted->blob), "the fitted model");
+  handle.model = std::make_shared<const Model>(std::move(fitted->model));
   handle.task = offline::mean_task(set, layout.objects);
-  handle.report = fitted.report;
+  handle.report = fitted->report;
   return handle;
 }
 
@@ -75,6 +86,7 @@ ModelHandle fit(const py::object& demos, const std::string& coordination_name,
                 int components, int samples, double regularizer, double tolerance,
                 int max_iterations, double sigma_repr, double sigma_ctrl, double control_cost,
                 double min_precision, double max_precision, const std::optional<std::string>& label,
+                const std::string& orientation_name,
                 const std::function<void(const std::string&, int, double)>& progress) {
   const offline::Coordination coordination = offline::parse_coordination(coordination_name);
   offline::FitOptions options;
@@ -85,10 +97,13 @@ ModelHandle fit(const py::object& demos, const std::string& coordination_name,
   options.samples = samples;
   options.tracking = {control_cost, sigma_ctrl, min_precision, max_precision};
   options.label = label ? *label : offline::default_fit_label(coordination, components);
+  offline::OrientationSetting orientation{};
   try {
     offline::check_fit_options(options, sigma_repr);
+    orientation = offline::parse_orientation_setting(orientation_name);
+    offline::check_orientation_setting(orientation, coordination);
   } catch (const offline::InvalidSetting& e) {
-    throw py::value_error(python_name(e.setting) + std::string(e.what()).substr(e.setting.size()));
+    throw value_error(e);
   }
   if (progress) {
     options.progress = [&](const char* model, int iteration, double ll) {
@@ -99,7 +114,20 @@ ModelHandle fit(const py::object& demos, const std::string& coordination_name,
   const offline::FrameLayout layout =
       offline::make_frame_layout(left_frames.value_or(frames), right_frames.value_or(frames),
                                  relative_frames, coordination, sigma_repr, set);
-  return set.dimension == 2 ? fit_as<2>(set, layout, options) : fit_as<3>(set, layout, options);
+  bool poses = false;
+  try {
+    poses = offline::learns_orientation(orientation, coordination, set);
+  } catch (const offline::InvalidSetting& e) {
+    throw value_error(e);
+  }
+  if (poses) {
+    return fit_as<offline::OfflineBimanualPoseModel>(set, layout, options,
+                                                     offline::fit_validated_pose_model);
+  }
+  if (set.dimension == 2) {
+    return fit_as<offline::OfflineModel<2>>(set, layout, options, offline::fit_validated_model<2>);
+  }
+  return fit_as<offline::OfflineModel<3>>(set, layout, options, offline::fit_validated_model<3>);
 }
 
 py::dict fit_report(const ModelHandle& m) {
@@ -123,7 +151,9 @@ void bind_model(py::module_& m) {
   py::class_<ModelHandle>(m, "Model",
                           "A validated model blob (docs/model-blob.md) and the model read from it: "
                           "what the robot runs.")
-      .def_property_readonly("dimension", &ModelHandle::dimension)
+      .def_property_readonly("dimension", &ModelHandle::dimension, "2 or 3: the positions'.")
+      .def_property_readonly("poses", &ModelHandle::poses,
+                             "True for a pose model (format 2.0): the hands' orientations too.")
       .def_property_readonly("blob",
                              [](const ModelHandle& h) {
                                return py::bytes(reinterpret_cast<const char*>(h.file.bytes.data()),
@@ -170,8 +200,8 @@ void bind_model(py::module_& m) {
           [](const py::bytes& b) { return model_from_bytes(bytes_of(b), "the bytes given"); },
           py::arg("blob"), "Validates a blob held in memory.")
       .def("__repr__", [](const ModelHandle& h) {
-        return "<birp.Model " + std::to_string(h.dimension()) + "-D, " +
-               std::to_string(h.file.bytes.size()) + " bytes>";
+        return "<birp.Model " + std::to_string(h.dimension()) + "-D" +
+               (h.poses() ? " poses, " : ", ") + std::to_string(h.file.bytes.size()) + " bytes>";
       });
 
   m.def(
@@ -194,10 +224,11 @@ void bind_model(py::module_& m) {
         py::arg("control_cost") = d.tracking.control_cost,
         py::arg("min_precision") = d.tracking.min_precision,
         py::arg("max_precision") = d.tracking.max_precision, py::arg("label") = std::nullopt,
-        py::arg("progress") = nullptr,
+        py::arg("orientation") = "off", py::arg("progress") = nullptr,
         "`birp fit` in-process: one TP-GMM per arm (and for ctrl, all the relative motion's) by\n"
         "EM, encoded and read back through the robot's validator. `demos`: Demonstrations or a\n"
-        "file path; the other arguments are birp fit's options (same defaults); progress is\n"
+        "file path; the other arguments are birp fit's options (same defaults; orientation\n"
+        "'on' or 'auto' fits a pose model, both hands' positions and orientations); progress is\n"
         "called as progress(model, iteration, log_likelihood). The same inputs give the same\n"
         "blob bytes as the CLI.");
 }

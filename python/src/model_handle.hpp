@@ -17,21 +17,28 @@ template <int D>
 struct model_dimension<offline::OfflineModel<D>> {
   static constexpr int value = D;
 };
+template <>
+struct model_dimension<offline::OfflineBimanualPoseModel> {
+  static constexpr int value = 3;  // positions; the orientations are the pose model's own
+};
 template <typename M>
 inline constexpr int model_dimension_v = model_dimension<std::decay_t<M>>::value;
 
-// birp.Model: a validated blob and the model read from it (the numbers the robot reads), with the
-// demonstrations' mean task and the EM report when it was fitted in this process.
+// birp.Model: a validated blob and the model read from it (positions, or a pose model) (the numbers
+// the robot reads), with the demonstrations' mean task and the EM report when it was fitted in this
+// process.
 struct ModelHandle {
   offline::ModelFile file;
   std::variant<std::shared_ptr<const offline::OfflineModel<2>>,
-               std::shared_ptr<const offline::OfflineModel<3>>>
+               std::shared_ptr<const offline::OfflineModel<3>>,
+               std::shared_ptr<const offline::OfflineBimanualPoseModel>>
       model;
   std::optional<offline::Task> task;
   std::optional<offline::FitReport> report;
 
   [[nodiscard]] int dimension() const { return file.dimension; }
-  // f(const OfflineModel<D>&) for the model's D.
+  [[nodiscard]] bool poses() const { return file.poses; }
+  // f(model) for an OfflineModel<D> or the OfflineBimanualPoseModel.
   template <typename F>
   decltype(auto) visit(F&& f) const {
     return std::visit([&](const auto& m) -> decltype(auto) { return f(*m); }, model);

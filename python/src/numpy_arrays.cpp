@@ -52,6 +52,20 @@ Eigen::MatrixXd columns_from(const py::handle& object, const std::string& name, 
   return out;
 }
 
+std::vector<Eigen::Quaterniond> quaternions_from(const py::handle& object, const std::string& name,
+                                                 Eigen::Index n) {
+  const Eigen::MatrixXd q = columns_from(object, name, 4);
+  if (q.cols() != n) {
+    throw py::value_error(name + ": " + std::to_string(q.cols()) + " quaternions for " +
+                          std::to_string(n) + " samples");
+  }
+  std::vector<Eigen::Quaterniond> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
+    out.emplace_back(q(3, i), q(0, i), q(1, i), q(2, i));
+  return out;
+}
+
 Eigen::VectorXd any_vector_from(const py::handle& object, const std::string& name) {
   const DoubleArray a = numbers(object, name);
   if (a.ndim() != 1) {
@@ -91,6 +105,13 @@ py::array_t<double> array_of(const Eigen::VectorXd& v) {
   py::array_t<double> out(v.size());
   std::copy(v.data(), v.data() + v.size(), out.mutable_data());
   return out;
+}
+
+py::array_t<double> quaternion_rows(const std::vector<Eigen::Quaterniond>& q) {
+  Eigen::MatrixXd columns(4, static_cast<Eigen::Index>(q.size()));
+  for (std::size_t i = 0; i < q.size(); ++i)
+    columns.col(static_cast<Eigen::Index>(i)) = q[i].coeffs();  // x, y, z, w
+  return rows_of(columns);
 }
 
 }  // namespace birp::python

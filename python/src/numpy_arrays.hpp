@@ -3,8 +3,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <string>
+#include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace birp::python {
 
@@ -22,6 +23,12 @@ namespace birp::python {
 [[nodiscard]] Eigen::VectorXd any_vector_from(const pybind11::handle& object,
                                               const std::string& name);
 
+// An (n, 4) array of quaternions, each row x, y, z, w, for exactly n samples (not normalised:
+// the library checks their norms).
+[[nodiscard]] std::vector<Eigen::Quaterniond> quaternions_from(const pybind11::handle& object,
+                                                               const std::string& name,
+                                                               Eigen::Index n);
+
 // `value` unless it is NaN or infinite (ValueError naming it): a float argument the library would
 // otherwise compare its way past.
 [[nodiscard]] double finite_number(double value, const std::string& name);
@@ -29,5 +36,7 @@ namespace birp::python {
 // The width x n matrix as an (n, width) float64 array, and a vector as a 1-D one.
 [[nodiscard]] pybind11::array_t<double> rows_of(const Eigen::MatrixXd& columns);
 [[nodiscard]] pybind11::array_t<double> array_of(const Eigen::VectorXd& v);
+// Quaternions as an (n, 4) array, each row x, y, z, w.
+[[nodiscard]] pybind11::array_t<double> quaternion_rows(const std::vector<Eigen::Quaterniond>& q);
 
 }  // namespace birp::python

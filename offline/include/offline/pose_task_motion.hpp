@@ -40,6 +40,10 @@ struct GeneratedPoseMotion {
 // relative frame, independent otherwise.
 [[nodiscard]] GenerationMode default_mode(const OfflineBimanualPoseModel& model);
 
+// Why a pose model cannot generate in `mode` (coordinated and all: coordination in control is
+// positional), with the remedy; nullptr for the modes it has.
+[[nodiscard]] const char* pose_mode_refusal(GenerationMode mode);
+
 // The modes of motion_generation.hpp for a pose model, each hand from rest at its start pose:
 //   independent     each hand from its fixed frames;
 //   leader-follower the leader's motion is `leader` (resampled on the model's grid, its

@@ -482,7 +482,8 @@ TEST(Cli, PoseModelsFromFitToGenerate) {
   EXPECT_FALSE(std::filesystem::exists(dir / "planar.birp"));
   r = birp(dir, "fit pour.csv -o x.birp --orientation sometimes");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--orientation: 'sometimes' (auto, on or off)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--orientation must be auto, on or off, not 'sometimes'"), std::string::npos)
+      << r.err;
 }
 
 // The real Motive take, with orientation, for a box put elsewhere: import, fit on its one
