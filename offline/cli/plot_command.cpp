@@ -25,12 +25,14 @@ std::vector<offline::ObjectSpec> object_specs(const offline::Task& task) {
   return out;
 }
 
-template <int D>
+// Model: OfflineModel<D> or the pose model.
+template <typename Model>
 void add_frame_panels(const offline::ModelFile& file, const std::string& source,
                       const offline::DemonstrationSet& demos,
                       const std::vector<offline::ObjectSpec>& objects, offline::Figure& figure) {
-  const offline::OfflineModel<D> model = offline::load_model<D>(file, source);
-  for (offline::FigurePanel& p : offline::frame_panels<D>(model, demos, objects))
+  auto model = std::make_unique<Model>();  // a pose model is large: not on the stack
+  offline::load_model(file, source, *model);
+  for (offline::FigurePanel& p : offline::frame_panels(*model, demos, objects))
     figure.panels.push_back(std::move(p));
 }
 
@@ -53,7 +55,8 @@ int plot_command(std::span<char* const> arguments) {
       "baseline (e.g. without coordination) in light colours. 3-D data is drawn in an oblique\n"
       "view. With orientations (a pose model's motion, or demonstrations that carry them): the\n"
       "hands' triads along the motion (x y z: red green blue) and each hand's rotation from\n"
-      "its start over the phase.",
+      "its start over the phase; a pose model's panels have each component's mean\n"
+      "orientation in the frame as a triad at its mean.",
       {{"--demos", "FILE", "demonstrations (.csv or .npy)"},
        {"--model", "FILE", "model blob"},
        {"--task", "FILE", "the model's task file, for its object names (default MODEL.task.json)"},
@@ -95,20 +98,20 @@ int plot_command(std::span<char* const> arguments) {
       std::vector<offline::ObjectSpec> objects;
       if (std::filesystem::exists(task_path)) objects = object_specs(offline::read_task(task_path));
       const offline::ModelFile file = offline::read_model_file(source);
-      if (file.poses) {
-        throw std::runtime_error(source +
-                                 ": a pose model; its frames (which turn with the hands) are not "
-                                 "drawn yet: plot its demonstrations and motions instead");
-      }
       if (file.dimension != demos.dimension) {
         throw std::runtime_error(source + ": a " + std::to_string(file.dimension) +
                                  "-D model for " + std::to_string(demos.dimension) +
                                  "-D demonstrations");
       }
-      if (file.dimension == 2) {
-        add_frame_panels<2>(file, source, demos, objects, figure);
+      if (file.poses) {
+        if (!demos.has_orientation) {
+          throw std::runtime_error(source + ": a pose model, for demonstrations with orientations");
+        }
+        add_frame_panels<offline::OfflineBimanualPoseModel>(file, source, demos, objects, figure);
+      } else if (file.dimension == 2) {
+        add_frame_panels<offline::OfflineModel<2>>(file, source, demos, objects, figure);
       } else {
-        add_frame_panels<3>(file, source, demos, objects, figure);
+        add_frame_panels<offline::OfflineModel<3>>(file, source, demos, objects, figure);
       }
     }
   }

@@ -3,8 +3,7 @@
 namespace birp::offline {
 
 namespace {
-constexpr int kTriadEvery = 10;        // samples between triads
-constexpr double kTriadLength = 0.03;  // m: CURI's hands are about 0.1 m across
+constexpr int kTriadEvery = 10;  // samples between triads
 }  // namespace
 
 void add_triads(const Eigen::MatrixXd& positions,

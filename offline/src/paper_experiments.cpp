@@ -74,7 +74,7 @@ Status run(const PaperSettings& settings, const std::string& experiment, Coordin
   if (artifacts != nullptr) {
     artifacts->blob = std::move(fitted.blob);
     artifacts->positions = runs.front().positions;
-    artifacts->frame_panels = frame_panels<D>(model, demos, layout.objects);
+    artifacts->frame_panels = frame_panels(model, demos, layout.objects);
     artifacts->demonstrations = demos;
   }
   return Status::Ok;

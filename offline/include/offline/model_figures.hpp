@@ -3,8 +3,10 @@
 #include <array>
 #include <offline/figure.hpp>
 #include <offline/model_fitting.hpp>
+#include <offline/pose_fitting.hpp>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -27,6 +29,9 @@ struct MotionPair {
 [[nodiscard]] FigurePanel motion_panel(const std::string& title, const MotionPair& motion,
                                        const MotionPair* baseline, const Eigen::VectorXd* meet);
 
+// A hand's triad, m: CURI's hands are about 0.1 m across.
+inline constexpr double kTriadLength = 0.03;
+
 // The hand's axes (x, y, z in kAxisColors, `length` long) at every `every`-th sample of a track
 // with orientations, as 2-point curves.
 void add_triads(const Eigen::MatrixXd& positions,
@@ -38,14 +43,14 @@ void add_triads(const Eigen::MatrixXd& positions,
 [[nodiscard]] FigurePanel rotation_panel(const DemonstrationSet& set, const std::string& title);
 
 // The frames of a model's layout as fitted: which frames and objects (the layout `birp fit`
-// built), recovered from a model's frames and the task's object names.
-template <int D>
-[[nodiscard]] FrameLayout layout_of(const OfflineModel<D>& model,
-                                    const std::vector<ObjectSpec>& objects) {
+// built), recovered from a model's frames (an OfflineModel<D> or a pose model) and the task's
+// object names.
+template <typename Model>
+[[nodiscard]] FrameLayout layout_of(const Model& model, const std::vector<ObjectSpec>& objects) {
   FrameLayout layout;
   for (std::size_t h = 0; h < 2; ++h) {
-    layout.arm[h].assign(model.arm[h].frame.begin(),
-                         model.arm[h].frame.begin() + static_cast<long>(model.arm[h].frames));
+    const auto& arm = arm_chart(model, h);
+    layout.arm[h].assign(arm.frame.begin(), arm.frame.begin() + static_cast<long>(arm.frames));
   }
   if (model.has_relative_model) {
     layout.relative.assign(model.relative.frame.begin(),
@@ -57,14 +62,15 @@ template <int D>
 
 // One panel per arm and frame: the demonstrations observed in the frame and the components'
 // Gaussians there (position marginals of the joint over [s; zeta], recovered from the GMR form:
-// mean offset + slope mu_s, covariance Sigma + slope sigma_s^2 slope^T). Throws
+// mean offset + slope mu_s, covariance Sigma + slope sigma_s^2 slope^T) and, for a pose model,
+// each component's mean orientation in the frame as a triad at its mean. Throws
 // std::invalid_argument when `objects` (the task file's) lacks an object a frame is attached to,
 // or the demonstrations cannot be seen from a frame: a figure without those panels would look
 // complete.
-template <int D>
-[[nodiscard]] std::vector<FigurePanel> frame_panels(const OfflineModel<D>& model,
-                                                    const DemonstrationSet& set,
+template <typename Model>
+[[nodiscard]] std::vector<FigurePanel> frame_panels(const Model& model, const DemonstrationSet& set,
                                                     const std::vector<ObjectSpec>& objects) {
+  constexpr bool kPoses = is_pose_model<Model>;
   std::vector<FigurePanel> panels;
   const FrameLayout layout = layout_of(model, objects);
   const PhaseSamples samples = resample_demonstrations(set, model.timing.phase_samples);
@@ -81,12 +87,22 @@ template <int D>
     }
   }
   for (std::size_t h = 0; h < 2; ++h) {
+    const auto& m = arm_chart(model, h);
+    // The positions' dimension: a pose's is 3, the chart's first 3 of its 6.
+    constexpr int D = kPoses ? 3 : std::remove_cvref_t<decltype(m)>::kDimension;
     std::vector<Eigen::MatrixXd> data;
-    if (const Status s = frame_observations<D>(set, samples, layout, h, data); !is_ok(s)) {
-      throw std::invalid_argument(std::string("the demonstrations cannot be seen from the ") +
-                                  kArm[h] + " arm's frames: " + to_string(s));
+    Status seen = Status::Ok;
+    if constexpr (kPoses) {
+      OrientationData orientation;
+      seen = pose_frame_observations(set, samples, layout, h == 0 ? Arm::Left : Arm::Right, data,
+                                     orientation);
+    } else {
+      seen = frame_observations<D>(set, samples, layout, h, data);
     }
-    const auto& m = model.arm[h];
+    if (!is_ok(seen)) {
+      throw std::invalid_argument(std::string("the demonstrations cannot be seen from the ") +
+                                  kArm[h] + " arm's frames: " + to_string(seen));
+    }
     const std::string& color = h == 0 ? kLeftColor : kRightColor;
     for (std::size_t j = 0; j < m.frames; ++j) {
       FigurePanel panel;
@@ -97,12 +113,17 @@ template <int D>
       for (std::size_t k = 0; k < m.components; ++k) {
         const auto& c = m.component[k];
         const auto& conditional = c.in_frame[j];
-        const Vec<double, 2 * D> mean = conditional.mean_at(c.phase_mean);
-        const Mat<double, 2 * D, 2 * D> cov =
-            conditional.covariance +
-            c.phase_variance * conditional.slope * conditional.slope.transpose();
-        panel.gaussians.push_back(
-            {mean.template head<D>(), cov.template topLeftCorner<D, D>(), color});
+        const auto mean = conditional.mean_at(c.phase_mean);
+        const auto cov = (conditional.covariance +
+                          c.phase_variance * conditional.slope * conditional.slope.transpose())
+                             .eval();
+        const Eigen::VectorXd position = mean.template head<D>();
+        panel.gaussians.push_back({position, cov.template topLeftCorner<D, D>(), color});
+        if constexpr (kPoses) {
+          const Quaternion<double> orientation = exp_at<double>(
+              (*arm_bases(model, h))[k][j], mean.template segment<3>(kPoseOrientation));
+          add_triads(position, {orientation}, 1, kTriadLength, panel);
+        }
       }
       panel.markers.push_back({Eigen::VectorXd::Zero(D), "#000000", ""});
       panels.push_back(std::move(panel));

@@ -444,9 +444,20 @@ TEST(Cli, PoseModelsFromFitToGenerate) {
     ++x_axes;
   }
   EXPECT_GE(x_axes, 2U * (qw.size() / 10));
+  // The model in its frames: a panel per hand and frame (4 + 4: repr gives the left hand the
+  // relative frame too), each component's mean orientation there a triad (3 components x 8
+  // panels x-axes).
   r = birp(dir, "plot --demos pour.csv --model pour.birp -o model.svg");
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("a pose model; its frames"), std::string::npos) << r.err;
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string model_svg = read(dir / "model.svg");
+  for (const std::string title : {"left in frame start", "right in frame relative"})
+    EXPECT_NE(model_svg.find(title), std::string::npos) << title;
+  std::size_t model_x_axes = 0;
+  for (std::size_t at = model_svg.find("#e41a1c"); at != std::string::npos;
+       at = model_svg.find("#e41a1c", at + 1)) {
+    ++model_x_axes;
+  }
+  EXPECT_EQ(model_x_axes, 3U * 8U);
 
   r = birp(dir, "generate pour.birp --task pour.task.json --mode coordinated -o x.csv");
   EXPECT_EQ(r.status, 2);
