@@ -29,7 +29,6 @@ pybind11_add_module(birp_python MODULE
   src/status_error.cpp
   src/task_argument.cpp)
 target_link_libraries(birp_python PRIVATE birp_offline birp_runtime birp_warnings)
-birp_precompile_headers(birp_python <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h>)
 # The static libraries go into a shared object.
 set_target_properties(birp birp_offline birp_runtime PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(birp_python PROPERTIES OUTPUT_NAME birp

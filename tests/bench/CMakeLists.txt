@@ -12,7 +12,6 @@ function(birp_benchmark name)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE birp::birp birp_test_support benchmark::benchmark_main
                                         birp_warnings)
-  birp_precompile_headers(${name} <benchmark/benchmark.h>)
   add_dependencies(birp_benchmarks ${name})
   if(NOT arg_SMOKE_FILTER)
     set(arg_SMOKE_FILTER ".")

@@ -18,7 +18,6 @@ list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " birp_cli_launcher)
 add_executable(offline_cli_tests cli_test.cpp)
 target_link_libraries(offline_cli_tests PRIVATE birp_offline birp_test_support GTest::gtest_main
                                                 birp_warnings)
-birp_precompile_headers(offline_cli_tests <gtest/gtest.h>)
 target_compile_definitions(offline_cli_tests PRIVATE
   BIRP_SHARED_DIR="${BIRP_SHARED_DIR}"
   BIRP_CLI="$<TARGET_FILE:birp_cli>"
