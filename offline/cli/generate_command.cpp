@@ -31,9 +31,7 @@ offline::Task read_task(const Arguments& args, int dimension, bool poses) {
   if (args.given("--task")) {
     task = offline::read_task(args.value("--task"));
     if (poses && !task.has_hand_orientation) {
-      throw std::runtime_error(args.value("--task") +
-                               ": no start_orientation and end_orientation: a pose model needs "
-                               "the hands' orientations (the task file birp fit wrote has them)");
+      throw std::runtime_error(args.value("--task") + ": " + offline::kPoseTaskNeedsOrientations);
     }
   } else {
     if (poses) throw UsageError("a pose model needs --task (the hands' orientations)");
@@ -147,13 +145,13 @@ int generate_poses(const Arguments& args, const offline::ModelFile& file,
     throw UsageError("--mode " + std::string(offline::to_string(generation.mode)) + ": " + refusal);
   }
   if (args.given("--acceleration")) {
-    throw UsageError("--acceleration: a pose model's synergistic sweeps are not accelerated");
+    throw UsageError(std::string("--acceleration: ") + offline::kPoseSweepsNotAccelerated);
   }
   offline::Trajectory leader;
   if (read_leader(args, generation, 3, leader)) {
     if (leader.orientation.empty()) {
-      throw std::runtime_error(args.value("--leader-trajectory") +
-                               ": no orientations, and a pose model's leader needs them");
+      throw std::runtime_error(args.value("--leader-trajectory") + ": " +
+                               offline::kPoseLeaderNeedsOrientations);
     }
   }
   offline::GeneratedPoseMotion motion;

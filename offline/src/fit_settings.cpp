@@ -50,7 +50,7 @@ bool coordinates_in_control(Coordination coordination) {
 void refuse_pose_model_in_control(Coordination coordination) {
   if (coordinates_in_control(coordination)) {
     throw InvalidSetting("orientation",
-                         "off with coordination ctrl or all: ctrl and all are positional (a pose "
+                         "off for coordination ctrl or all: ctrl and all are positional (a pose "
                          "model coordinates by the relative frame: none or repr)");
   }
 }

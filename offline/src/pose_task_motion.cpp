@@ -173,7 +173,7 @@ Status generate_states(const OfflineBimanualPoseModel& model, const Task& task,
 const char* pose_mode_refusal(GenerationMode mode) {
   if (mode != GenerationMode::Coordinated && mode != GenerationMode::All) return nullptr;
   return "coordination in control is positional; a pose model's modes are independent, "
-         "leader-follower and synergistic (fit with orientation off for the others)";
+         "leader-follower and synergistic (fit a position model for the others)";
 }
 
 Status generate_pose_motion(const OfflineBimanualPoseModel& model, const Task& task,

@@ -103,7 +103,7 @@ Motion generate(const ModelHandle& model, const py::object& task,
                             refusal);
     }
     if (acceleration) {
-      throw py::value_error("acceleration: a pose model's synergistic sweeps are not accelerated");
+      throw py::value_error(std::string("acceleration: ") + offline::kPoseSweepsNotAccelerated);
     }
   }
   offline::Trajectory trajectory;
@@ -123,17 +123,20 @@ Motion generate(const ModelHandle& model, const py::object& task,
       }
       trajectory.orientation = quaternions_from(leader_orientation, "leader_orientation", n);
     } else if (model.poses()) {
-      throw py::value_error("leader_orientation: a pose model's leader needs its orientations");
+      throw py::value_error(std::string("leader_orientation: ") +
+                            offline::kPoseLeaderNeedsOrientations);
     }
-    offline::check_trajectory(trajectory, "leader_trajectory");
-  } else if (!leader_time.is_none() || !leader_orientation.is_none()) {
-    throw py::value_error("leader_time and leader_orientation need leader_trajectory");
+    offline::check_trajectory(trajectory, trajectory.orientation.empty()
+                                              ? "leader_trajectory"
+                                              : "leader_trajectory and leader_orientation");
+  } else if (!leader_time.is_none()) {
+    throw py::value_error("leader_time needs leader_trajectory");
+  } else if (!leader_orientation.is_none()) {
+    throw py::value_error("leader_orientation needs leader_trajectory");
   }
   const offline::Task t = task_of(model, task);
   if (model.poses() && !t.has_hand_orientation) {
-    throw py::value_error(
-        "task: no start_orientation and end_orientation: a pose model needs the hands' "
-        "orientations (the task of a fit with orientation has them)");
+    throw py::value_error(std::string("task: ") + offline::kPoseTaskNeedsOrientations);
   }
   const offline::Trajectory* given = leader_trajectory.is_none() ? nullptr : &trajectory;
   return model.visit([&](const auto& m) {

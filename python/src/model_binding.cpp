@@ -56,13 +56,13 @@ std::string python_name(std::string setting) {
   return setting;
 }
 
-// One fit (fit_validated_model<D> or fit_validated_pose_model, as `birp fit` runs them) into a
-// handle; a refusal raises birp.Error with the fit's own message.
 // A setting refused, as Python spells its keyword: "max_iterations must be >= 1".
 py::value_error value_error(const offline::InvalidSetting& e) {
   return py::value_error(python_name(e.setting) + std::string(e.what()).substr(e.setting.size()));
 }
 
+// One fit (fit_validated_model<D> or fit_validated_pose_model, as `birp fit` runs them) into a
+// handle; a refusal raises birp.Error with the fit's own message.
 template <typename Model, typename Fit>
 ModelHandle fit_as(const offline::DemonstrationSet& set, const offline::FrameLayout& layout,
                    const offline::FitOptions& options, Fit fit_validated) {
@@ -149,8 +149,8 @@ py::dict fit_report(const ModelHandle& m) {
 void bind_model(py::module_& m) {
   const offline::FitOptions d;
   py::class_<ModelHandle>(m, "Model",
-                          "A validated model blob (docs/model-blob.md) and the model read from it: "
-                          "what the robot runs.")
+                          "A validated model blob (docs/model-blob.md) and the model read from it "
+                          "by the robot's reader: positions (what birp-runtime runs) or poses.")
       .def_property_readonly("dimension", &ModelHandle::dimension, "2 or 3: the positions'.")
       .def_property_readonly("poses", &ModelHandle::poses,
                              "True for a pose model (format 2.0): the hands' orientations too.")

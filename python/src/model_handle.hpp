@@ -24,9 +24,9 @@ struct model_dimension<offline::OfflineBimanualPoseModel> {
 template <typename M>
 inline constexpr int model_dimension_v = model_dimension<std::decay_t<M>>::value;
 
-// birp.Model: a validated blob and the model read from it (positions, or a pose model) (the numbers
-// the robot reads), with the demonstrations' mean task and the EM report when it was fitted in this
-// process.
+// birp.Model: a validated blob and the model read from it, positions or poses (the numbers the
+// robot's reader reads), with the demonstrations' mean task and the EM report when it was fitted
+// in this process.
 struct ModelHandle {
   offline::ModelFile file;
   std::variant<std::shared_ptr<const offline::OfflineModel<2>>,

@@ -31,8 +31,12 @@ def test_a_pose_fit_is_the_clis(pour):
     assert set(model.fit_report) == {"left", "right"}
     # auto is on for demonstrations with quaternions; off fits positions, as the CLI's default.
     assert birp.fit(demos, orientation="auto", **FIT).blob == model.blob
+    assert birp.Model.from_bytes(model.blob).poses
     positions = birp.fit(demos, **FIT)
     assert not positions.poses and positions.inspect()["state"] == "positions"
+    motion = birp.generate(positions)
+    assert not motion.poses and motion.left.shape[1] == 6
+    assert motion.left_orientation is None and motion.right_angular_velocity is None
 
 
 def test_a_loaded_pose_model_generates_what_the_cli_writes(cli, pour):
@@ -89,13 +93,21 @@ def test_what_a_pose_model_cannot_do_is_refused(pour):
     with pytest.raises(ValueError, match="not accelerated"):
         birp.generate(model, task, mode="synergistic", acceleration=2)
     leader = demos[0]
-    with pytest.raises(ValueError, match="needs its orientations"):
+    with pytest.raises(ValueError, match="leader_orientation: no orientations: a pose model's "
+                                         "leader needs them"):
         birp.generate(model, task, mode="leader-follower", leader_trajectory=leader["left"],
                       leader_time=leader["time"])
     with pytest.raises(ValueError, match=r"leader_orientation: 3 quaternions for \d+ samples"):
         birp.generate(model, task, mode="leader-follower", leader_trajectory=leader["left"],
                       leader_orientation=leader["left_orientation"][:3],
                       leader_time=leader["time"])
+    tilted = np.array(leader["left_orientation"]) * 1.1
+    with pytest.raises(ValueError, match="leader_trajectory and leader_orientation sample 0: "
+                                         "orientation is not a unit"):
+        birp.generate(model, task, mode="leader-follower", leader_trajectory=leader["left"],
+                      leader_orientation=tilted, leader_time=leader["time"])
+    with pytest.raises(ValueError, match="leader_orientation needs leader_trajectory"):
+        birp.generate(model, task, leader_orientation=leader["left_orientation"])
     positions = birp.fit(demos, **FIT)
     with pytest.raises(ValueError, match="positions only"):
         birp.generate(positions, task, mode="leader-follower", leader_trajectory=leader["left"],

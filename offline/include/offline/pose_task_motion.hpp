@@ -44,6 +44,16 @@ struct GeneratedPoseMotion {
 // positional), with the remedy; nullptr for the modes it has.
 [[nodiscard]] const char* pose_mode_refusal(GenerationMode mode);
 
+// What else a pose model's generation refuses, as the CLI and the Python module say it after the
+// option's or the argument's name.
+inline constexpr const char* kPoseSweepsNotAccelerated =
+    "a pose model's synergistic sweeps are not accelerated";
+inline constexpr const char* kPoseTaskNeedsOrientations =
+    "no start_orientation and end_orientation: a pose model needs the hands' orientations (the "
+    "task of a fit with orientation has them)";
+inline constexpr const char* kPoseLeaderNeedsOrientations =
+    "no orientations: a pose model's leader needs them";
+
 // The modes of motion_generation.hpp for a pose model, each hand from rest at its start pose:
 //   independent     each hand from its fixed frames;
 //   leader-follower the leader's motion is `leader` (resampled on the model's grid, its

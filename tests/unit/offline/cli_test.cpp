@@ -491,6 +491,12 @@ TEST(Cli, PoseModelsFromFitToGenerate) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("carry no hand orientations"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "planar.birp"));
+  ASSERT_EQ(birp(dir, "synth bezier3d -o spatial.csv").status, 0);
+  r = birp(dir, "plot --demos spatial.csv --model pour.birp -o spatial.svg");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("a pose model, for demonstrations with orientations"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "spatial.svg"));
   r = birp(dir, "fit pour.csv -o x.birp --orientation sometimes");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("--orientation must be auto, on or off, not 'sometimes'"), std::string::npos)
