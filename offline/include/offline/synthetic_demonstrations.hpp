@@ -26,7 +26,8 @@ inline constexpr double kBezierDuration = 2.0;  // s: the curves carry no time; 
 
 // Carrying a box, a synergistic task: both hands reach the sides of a box (object `box`, 30 cm
 // wide, varying position and yaw), carry it to a varying destination (its pose at the end,
-// `box@end`), release it and withdraw. 4 s +- 10 %, 100 Hz.
+// `box@end`), release it and withdraw. While they hold it the hands keep their grasp orientation
+// on the box (the box's own) as it yaws. 4 s +- 10 %, 100 Hz.
 [[nodiscard]] DemonstrationSet box_carrying_demonstrations(int count, std::uint64_t seed);
 
 // `birp synth KIND`: bezier2d, bezier3d (the paper's fixed sets, which take no count or seed),

@@ -76,10 +76,11 @@ TEST(SyntheticDemonstrations, PouringIsALeaderFollowerTaskInCurisWorkspace) {
             1e-3);
 }
 
-TEST(SyntheticDemonstrations, BoxCarryingHoldsTheBoxWithBothHands) {
+TEST(SyntheticDemonstrations, BoxCarryingHoldsTheBoxWithBothHandsInTheirGrasp) {
   const DemonstrationSet set = box_carrying_demonstrations(8, 4);
   expect_curi_workspace(set);
   EXPECT_EQ(set.object_names, std::vector<std::string>{"box"});
+  double largest_yaw = 0.0;
   for (const Demonstration& demo : set.demos) {
     const auto n = static_cast<Eigen::Index>(demo.samples());
     const Eigen::Index grasp = (n - 1) * 2 / 5 + 1;
@@ -90,8 +91,16 @@ TEST(SyntheticDemonstrations, BoxCarryingHoldsTheBoxWithBothHands) {
       const Eigen::Vector3d r = demo.arm[1].position.col(t);
       EXPECT_NEAR((l - r).norm(), 0.30, 1e-9);
       EXPECT_LT((0.5 * (l + r) - demo.objects[0].position.col(t)).norm(), 1e-9);
+      // and keep their grasp orientation on the box as it yaws.
+      const auto at = static_cast<std::size_t>(t);
+      for (const BodyTrack& hand : demo.arm)
+        EXPECT_LT(hand.orientation[at].angularDistance(demo.objects[0].orientation[at]), 1e-9);
     }
+    const std::vector<Eigen::Quaterniond>& box = demo.objects[0].orientation;
+    largest_yaw = std::max(largest_yaw, box[static_cast<std::size_t>(grasp)].angularDistance(
+                                            box[static_cast<std::size_t>(placed)]));
   }
+  EXPECT_GT(largest_yaw, 0.05);  // the box turns while carried (rad)
 }
 
 }  // namespace
