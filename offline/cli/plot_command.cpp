@@ -104,9 +104,6 @@ int plot_command(std::span<char* const> arguments) {
                                  "-D demonstrations");
       }
       if (file.poses) {
-        if (!demos.has_orientation) {
-          throw std::runtime_error(source + ": a pose model, for demonstrations with orientations");
-        }
         add_frame_panels<offline::OfflineBimanualPoseModel>(file, source, demos, objects, figure);
       } else if (file.dimension == 2) {
         add_frame_panels<offline::OfflineModel<2>>(file, source, demos, objects, figure);

@@ -42,13 +42,9 @@ OrientationSetting parse_orientation_setting(const std::string& name) {
 
 namespace {
 
-bool coordinates_in_control(Coordination coordination) {
-  return coordination == Coordination::Control || coordination == Coordination::All;
-}
-
 // What generate and the runtime could not use.
 void refuse_pose_model_in_control(Coordination coordination) {
-  if (coordinates_in_control(coordination)) {
+  if (uses_relative_model(coordination)) {
     throw InvalidSetting("orientation",
                          "off for coordination ctrl or all: ctrl and all are positional (a pose "
                          "model coordinates by the relative frame: none or repr)");

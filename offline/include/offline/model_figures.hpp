@@ -65,12 +65,16 @@ template <typename Model>
 // mean offset + slope mu_s, covariance Sigma + slope sigma_s^2 slope^T) and, for a pose model,
 // each component's mean orientation in the frame as a triad at its mean. Throws
 // std::invalid_argument when `objects` (the task file's) lacks an object a frame is attached to,
-// or the demonstrations cannot be seen from a frame: a figure without those panels would look
-// complete.
+// or the demonstrations cannot be seen from a frame (for a pose model, when they carry no
+// orientations): a figure without those panels would look complete.
 template <typename Model>
 [[nodiscard]] std::vector<FigurePanel> frame_panels(const Model& model, const DemonstrationSet& set,
                                                     const std::vector<ObjectSpec>& objects) {
   constexpr bool kPoses = is_pose_model<Model>;
+  if (kPoses && !set.has_orientation) {
+    throw std::invalid_argument(
+        "a pose model, for demonstrations with orientations (these carry none)");
+  }
   std::vector<FigurePanel> panels;
   const FrameLayout layout = layout_of(model, objects);
   const PhaseSamples samples = resample_demonstrations(set, model.timing.phase_samples);
